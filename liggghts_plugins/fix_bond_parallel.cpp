@@ -32,31 +32,37 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-inline double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline void cross(const double *a, const double *b, double *c)
+// A 3-vector held in registers: the bond kernel loads each per-atom or per-bond
+// vector once and stores it once.
+struct Vec3 {
+  double x, y, z;
+};
+inline Vec3 operator+(const Vec3 &a, const Vec3 &b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(const Vec3 &a, const Vec3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(double s, const Vec3 &a) { return {s * a.x, s * a.y, s * a.z}; }
+inline double dot(const Vec3 &a, const Vec3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3 &a, const Vec3 &b)
 {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+inline Vec3 load(const double *p) { return {p[0], p[1], p[2]}; }
+inline void store(const Vec3 &v, double *p) { p[0] = v.x; p[1] = v.y; p[2] = v.z; }
+inline void add_to(const Vec3 &v, double *p) { p[0] += v.x; p[1] += v.y; p[2] += v.z; }
 
 // Carries a vector that should lie in the plane normal to n into the current
 // bond frame: drop its component along n, keep its length, then turn it about n
 // by the mean spin of the two spheres over the step (Potyondy & Cundall 2004).
-void rotate_into_plane(double *v, const double *n, double spin_dt)
+inline Vec3 rotate_into_plane(Vec3 v, const Vec3 &n, double spin_dt)
 {
-  const double old2 = dot(v, v);
-  if (old2 == 0.0) return;
   const double vn = dot(v, n);
-  for (int k = 0; k < 3; ++k) v[k] -= vn * n[k];
+  v = v - vn * n;
   const double new2 = dot(v, v);
-  if (new2 > 0.0) {
-    const double s = std::sqrt(old2 / new2);
-    for (int k = 0; k < 3; ++k) v[k] *= s;
-  }
-  double nxv[3];
-  cross(n, v, nxv);
-  for (int k = 0; k < 3; ++k) v[k] += spin_dt * nxv[k];
+  if (new2 == 0.0) return v;
+  // rescale by sqrt(|v_old|^2 / |v_new|^2) = sqrt(1 + q); the series is exact to
+  // round-off for the tiny q of one step
+  const double q = vn * vn / new2;
+  const double s = q < 1e-4 ? 1.0 + q * (0.5 - 0.125 * q) : std::sqrt(1.0 + q);
+  return s * (v + spin_dt * cross(n, v));
 }
 
 }
@@ -69,7 +75,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), gap_tolerance(0.0),
   dt_safety(0.5), create_step(-1), max_bonds(16), bonds_created(false),
   max_rest_length(0.0), nbond(NULL), partner(NULL), history(NULL),
-  broken_tension(0.0), broken_shear(0.0), strain_energy(0.0)
+  broken_tension(0.0), broken_shear(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix bond/parallel needs atom_style granular (radius, rmass, omega, torque)");
@@ -107,6 +113,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   if (gap_tolerance < 0.0) error->all(FLERR, "Fix bond/parallel: gap must be >= 0");
   if (dt_safety <= 0.0 || dt_safety > 1.0) error->all(FLERR, "Fix bond/parallel: dt_safety must be in (0, 1]");
   if (max_bonds < 1) error->all(FLERR, "Fix bond/parallel: max_bonds must be >= 1");
+  shear_per_normal = 1.0 / stiffness_ratio;
 
   restart_global = 1;
   restart_peratom = 1;
@@ -205,7 +212,7 @@ void FixBondParallel::create_bonds()
           for (int j : it->second) {
             if (tag[j] == tag[i] || find_slot(i, tag[j]) >= 0) continue;
             const int a = tag[i] < tag[j] ? i : j, b = tag[i] < tag[j] ? j : i;
-            const double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+            const Vec3 d = load(x[b]) - load(x[a]);
             const double r = std::sqrt(dot(d, d));
             if (r > radius[i] + radius[j] + gap_tolerance) continue;
             const int k = static_cast<int>(nbond[i]);
@@ -214,6 +221,7 @@ void FixBondParallel::create_bonds()
             double *h = &history[i][k * NHIST];
             for (int m = 0; m < NHIST; ++m) h[m] = 0.0;
             h[L0] = r;
+            h[KN] = youngs_modulus / r;
             nbond[i] = k + 1;
             rest_max = std::max(rest_max, r);
           }
@@ -302,11 +310,9 @@ void FixBondParallel::post_force(int)
 // Adds the loads of all intact bonds to local atoms, advancing their history by dt.
 void FixBondParallel::apply_bonds(double dt)
 {
-  double **f = atom->f;
-  double **torque = atom->torque;
   int *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  strain_energy = 0.0;
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
 
   for (int i = 0; i < nlocal; ++i) {
     for (int k = 0; k < static_cast<int>(nbond[i]); ++k) {
@@ -318,16 +324,14 @@ void FixBondParallel::apply_bonds(double dt)
                  "(ghost cutoff too short, or the atom was lost)", tag_j, tag[i]);
         error->one(FLERR, msg);
       }
-      j = domain->closest_image(i, j);
+      if (periodic) j = domain->closest_image(i, j);
       const bool both_local = j < nlocal;
       if (both_local && tag_j < tag[i]) continue;  // evaluated from the lower tag
 
       const bool i_is_a = tag[i] < tag_j;
       const int a = i_is_a ? i : j, b = i_is_a ? j : i;
-      double *h = &history[i][k * NHIST];
-      double f_b[3], t_a[3], t_b[3], energy;
-      const int broken = evaluate(a, b, dt, h, f_b, t_a, t_b, energy);
       const int kj = both_local ? find_slot(j, tag[i]) : -1;
+      const int broken = evaluate(a, b, dt, &history[i][k * NHIST], kj >= 0 ? &history[j][kj * NHIST] : NULL);
 
       if (broken) {
         if (i_is_a) (broken == 1 ? broken_tension : broken_shear) += 1.0;
@@ -336,99 +340,112 @@ void FixBondParallel::apply_bonds(double dt)
         --k;
         continue;
       }
-      if (i_is_a) strain_energy += energy;
-      if (kj >= 0) std::memcpy(&history[j][kj * NHIST], h, NHIST * sizeof(double));
-
-      for (int m = 0; m < 3; ++m) {
-        if (a < nlocal) { f[a][m] -= f_b[m]; torque[a][m] += t_a[m]; }
-        if (b < nlocal) { f[b][m] += f_b[m]; torque[b][m] += t_b[m]; }
-      }
     }
   }
 }
 
-// Advances the history of bond (a, b) by dt and returns its loads.
+// Advances the history h of bond (a, b) by dt, and its twin (the partner's copy)
+// when both atoms are local, and adds the loads to whichever of a and b is local.
 // Returns 0 while intact, 1 on tensile rupture, 2 on shear rupture.
-// f_b: force on b (a gets -f_b); t_a, t_b: torques about the centres.
-int FixBondParallel::evaluate(int a, int b, double dt, double *h, double *f_b, double *t_a, double *t_b, double &energy)
+int FixBondParallel::evaluate(int a, int b, double dt, double *h, double *twin)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double ra = atom->radius[a], rb = atom->radius[b];
 
-  double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+  const Vec3 d = load(x[b]) - load(x[a]);
   const double r = std::sqrt(dot(d, d));
-  const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+  const Vec3 n = (1.0 / r) * d;
 
   const double R = radius_factor * std::min(ra, rb);
-  const double A = PI * R * R, I = 0.25 * PI * R * R * R * R, J = 2.0 * I;
-  const double kn = youngs_modulus / h[L0], ks = kn / stiffness_ratio;
+  const double A = PI * R * R, I = 0.25 * A * R * R, J = 2.0 * I;
+  const double kn = h[KN], ks = kn * shear_per_normal;
 
   // lever arms from the centres to the bond's mid plane
   const double la = ra + 0.5 * (r - ra - rb), lb = r - la;
-  double wa_x_n[3], wb_x_n[3];
-  cross(omega[a], n, wa_x_n);
-  cross(omega[b], n, wb_x_n);
-  double vc[3];  // velocity of b's surface point relative to a's, at the mid plane
-  for (int m = 0; m < 3; ++m) vc[m] = (v[b][m] - lb * wb_x_n[m]) - (v[a][m] + la * wa_x_n[m]);
+  const Vec3 wa = load(omega[a]), wb = load(omega[b]);
+  // velocity of b's surface point relative to a's, at the mid plane
+  const Vec3 vc = (load(v[b]) - lb * cross(wb, n)) - (load(v[a]) + la * cross(wa, n));
   const double vn = dot(vc, n);
-  double vt[3] = {vc[0] - vn * n[0], vc[1] - vn * n[1], vc[2] - vn * n[2]};
-
-  double w_rel[3] = {omega[b][0] - omega[a][0], omega[b][1] - omega[a][1], omega[b][2] - omega[a][2]};
+  const Vec3 vt = vc - vn * n;
+  const Vec3 w_rel = wb - wa;
   const double w_n = dot(w_rel, n);
-  double w_s[3] = {w_rel[0] - w_n * n[0], w_rel[1] - w_n * n[1], w_rel[2] - w_n * n[2]};
-  const double spin_dt = 0.5 * (dot(omega[a], n) + dot(omega[b], n)) * dt;
+  const Vec3 w_s = w_rel - w_n * n;
+  const double spin_dt = 0.5 * (dot(wa, n) + dot(wb, n)) * dt;
 
-  double *Fs = &h[FS], *Mb = &h[MB];
-  rotate_into_plane(Fs, n, spin_dt);
-  rotate_into_plane(Mb, n, spin_dt);
-  for (int m = 0; m < 3; ++m) {
-    Fs[m] -= ks * A * vt[m] * dt;   // Eq. 13, elastic part, incremental
-    Mb[m] -= kn * I * w_s[m] * dt;  // Eq. 16
-  }
-  h[MT] -= ks * J * w_n * dt;       // Eq. 15
+  const Vec3 Fs = rotate_into_plane(load(&h[FS]), n, spin_dt) - (ks * A * dt) * vt;  // Eq. 13, elastic part
+  const Vec3 Mb = rotate_into_plane(load(&h[MB]), n, spin_dt) - (kn * I * dt) * w_s;  // Eq. 16
+  const double Mt = h[MT] - ks * J * w_n * dt;                                         // Eq. 15
   const double Fn = kn * A * (r - h[L0]);  // Eq. 12, elastic part; > 0 in tension
+  for (double *copy : {h, twin}) {
+    if (!copy) continue;
+    store(Fs, &copy[FS]);
+    store(Mb, &copy[MB]);
+    copy[MT] = Mt;
+    copy[FN] = Fn;
+  }
 
-  // Rupture: sigma = F_n/A + |M_b| R/I, tau = |F_s|/A + |M_t| R/J
-  const double Fs_mag = std::sqrt(dot(Fs, Fs)), Mb_mag = std::sqrt(dot(Mb, Mb));
-  const double sigma = Fn / A + Mb_mag * R / I;
-  const double tau = Fs_mag / A + std::fabs(h[MT]) * R / J;
-  if (!(std::isfinite(sigma) && std::isfinite(tau))) {
+  // Rupture, sigma = F_n/A + |M_b| R/I > sigma_t or tau = |F_s|/A + |M_t| R/J > tau_s,
+  // multiplied through by A R (I = A R^2/4, J = A R^2/2) to need no root or division:
+  // 4 |M_b| > (sigma_t A - F_n) R  or  |F_s| R > tau_s A R - 2 |M_t|.
+  const double Fs2 = dot(Fs, Fs), Mb2 = dot(Mb, Mb);
+  if (!std::isfinite(Fn + Fs2 + Mb2 + Mt)) {
     char msg[256];
     snprintf(msg, sizeof(msg), "Fix bond/parallel: bond %d-%d has a non-finite load at step " BIGINT_FORMAT
              " (time step too large?)", atom->tag[a], atom->tag[b], update->ntimestep);
     error->one(FLERR, msg);
   }
-  const double tension_ratio = sigma / tensile_strength, shear_ratio = tau / shear_strength;
-  if (tension_ratio > 1.0 || shear_ratio > 1.0) return tension_ratio >= shear_ratio ? 1 : 2;
-
-  energy = 0.5 * (Fn * Fn / (kn * A) + Fs_mag * Fs_mag / (ks * A) + h[MT] * h[MT] / (ks * J) +
-                  Mb_mag * Mb_mag / (kn * I));
-
-  double moment_b[3];  // bond moment on b (a gets the opposite)
-  for (int m = 0; m < 3; ++m) {
-    f_b[m] = -Fn * n[m] + Fs[m];
-    moment_b[m] = h[MT] * n[m] + Mb[m];
+  const double tension_margin = (tensile_strength * A - Fn) * R;
+  const double shear_margin = shear_strength * A * R - 2.0 * std::fabs(Mt);
+  if (tension_margin < 0.0 || 16.0 * Mb2 > tension_margin * tension_margin ||
+      shear_margin < 0.0 || Fs2 * R * R > shear_margin * shear_margin) {
+    const double sigma = Fn / A + std::sqrt(Mb2) * R / I, tau = std::sqrt(Fs2) / A + std::fabs(Mt) * R / J;
+    return sigma / tensile_strength >= tau / shear_strength ? 1 : 2;
   }
+
+  Vec3 f_b = Fs - Fn * n;        // force on b; a gets -f_b
+  Vec3 moment_b = Mt * n + Mb;   // bond moment on b; a gets the opposite
   if (damping > 0.0) {
     const double ma = atom->rmass[a], mb = atom->rmass[b];
     const double m_eff = ma * mb / (ma + mb);
     const double Ia = 0.4 * ma * ra * ra, Ib = 0.4 * mb * rb * rb, I_eff = Ia * Ib / (Ia + Ib);
     const double cn = 2.0 * damping * std::sqrt(m_eff * kn * A), cs = 2.0 * damping * std::sqrt(m_eff * ks * A);
     const double cb = 2.0 * damping * std::sqrt(I_eff * kn * I), ct = 2.0 * damping * std::sqrt(I_eff * ks * J);
-    for (int m = 0; m < 3; ++m) {
-      f_b[m] -= cn * vn * n[m] + cs * vt[m];
-      moment_b[m] -= cb * w_s[m] + ct * w_n * n[m];
-    }
+    f_b = f_b - (cn * vn) * n - cs * vt;
+    moment_b = moment_b - cb * w_s - (ct * w_n) * n;
   }
-  double arm_b[3] = {-lb * n[0], -lb * n[1], -lb * n[2]}, arm_a[3] = {la * n[0], la * n[1], la * n[2]};
-  double f_a[3] = {-f_b[0], -f_b[1], -f_b[2]}, lever_b[3], lever_a[3];
-  cross(arm_b, f_b, lever_b);
-  cross(arm_a, f_a, lever_a);
-  for (int m = 0; m < 3; ++m) {
-    t_b[m] = moment_b[m] + lever_b[m];
-    t_a[m] = -moment_b[m] + lever_a[m];
+  // torque of f_b about b's centre (arm -lb n) and of -f_b about a's centre (arm la n)
+  const Vec3 n_x_f = cross(n, f_b);
+  const int nlocal = atom->nlocal;
+  if (a < nlocal) {
+    add_to(-1.0 * f_b, atom->f[a]);
+    add_to(-1.0 * moment_b - la * n_x_f, atom->torque[a]);
+  }
+  if (b < nlocal) {
+    add_to(f_b, atom->f[b]);
+    add_to(moment_b - lb * n_x_f, atom->torque[b]);
   }
   return 0;
+}
+
+// Elastic energy stored in the bonds this rank counts (those whose lower-tag atom is local).
+double FixBondParallel::bond_energy() const
+{
+  double *radius = atom->radius;
+  int *tag = atom->tag;
+  double energy = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < static_cast<int>(nbond[i]); ++k) {
+      if (partner[i][k] < tag[i]) continue;
+      const int j = atom->map(partner[i][k]);
+      const double R = radius_factor * std::min(radius[i], j >= 0 ? radius[j] : radius[i]);
+      const double A = PI * R * R, I = 0.25 * A * R * R, J = 2.0 * I;
+      const double *h = &history[i][k * NHIST];
+      const double kn = h[KN], ks = kn * shear_per_normal;
+      const Vec3 Fs = load(&h[FS]), Mb = load(&h[MB]);
+      energy += 0.5 * (h[FN] * h[FN] / (kn * A) + dot(Fs, Fs) / (ks * A) + h[MT] * h[MT] / (ks * J) +
+                       dot(Mb, Mb) / (kn * I));
+    }
+  return energy;
 }
 
 int FixBondParallel::find_slot(int i, int tag_partner) const
@@ -458,7 +475,7 @@ double FixBondParallel::compute_vector(int n)
     MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
     return 0.5 * all;
   }
-  const double local[4] = {broken_tension + broken_shear, broken_tension, broken_shear, strain_energy};
+  const double local[4] = {broken_tension + broken_shear, broken_tension, broken_shear, bond_energy()};
   double all[4];
   MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_SUM, world);
   return all[n - 1];

@@ -41,13 +41,15 @@ class FixBondParallel : public Fix {
   int bond_count(int i) const { return static_cast<int>(nbond[i]); }
   int bond_partner(int i, int k) const { return partner[i][k]; }
 
-  // per-bond history: rest length, shear force (3), twisting moment,
-  // bending moment (3); forces and moments act on the higher-tag atom
-  enum { L0 = 0, FS = 1, MT = 4, MB = 5, NHIST = 8 };
+  // per-bond history: rest length, normal stiffness per area E/L0, normal force,
+  // shear force (3), twisting moment, bending moment (3); forces and moments act
+  // on the higher-tag atom
+  enum { L0 = 0, KN = 1, FN = 2, FS = 3, MT = 6, MB = 7, NHIST = 10 };
 
  private:
   double youngs_modulus;     // bond Young's modulus E
   double stiffness_ratio;    // k_n / k_s
+  double shear_per_normal;   // k_s / k_n
   double radius_factor;      // lambda: bond radius = lambda * min(r_a, r_b)
   double tensile_strength;   // sigma_t
   double shear_strength;     // tau_s
@@ -63,8 +65,8 @@ class FixBondParallel : public Fix {
   int **partner;             // partner atom tags
   double **history;          // max_bonds * NHIST values per atom
 
-  // tallies of this rank, counted once per bond (by the owner of the lower tag)
-  double broken_tension, broken_shear, strain_energy;
+  // bonds broken so far, counted once per bond (by the owner of the lower tag)
+  double broken_tension, broken_shear;
   double vector[5];
 
   void create_bonds();
@@ -74,7 +76,8 @@ class FixBondParallel : public Fix {
   int pack_atom(int i, double *buf) const;
   int unpack_atom(int i, const double *buf);
   void apply_bonds(double dt);
-  int evaluate(int a, int b, double dt, double *hist, double *f_b, double *t_a, double *t_b, double &energy);
+  int evaluate(int a, int b, double dt, double *hist, double *twin);
+  double bond_energy() const;
 };
 
 }
