@@ -18,7 +18,5 @@ enable_testing()
 
 add_subdirectory(coupling)
 add_subdirectory(liggghts_plugins)
-if(EXISTS ${CMAKE_SOURCE_DIR}/cfd_solver/CMakeLists.txt)
-  add_subdirectory(cfd_solver)
-endif()
+add_subdirectory(cfd_solver)
 add_subdirectory(tests)

@@ -1,0 +1,153 @@
+/*---------------------------------------------------------------------------*\
+Application
+    iceInterFoam
+
+Description
+    VOF solver for two incompressible, isothermal, immiscible fluids (water
+    and air) for the icefoam-dem project: ship resistance in breakable level
+    ice, ice = bonded DEM particles (LIGGGHTS), one-way coupled.
+
+    - interface capturing with MULES (VoF include files of OpenFOAM v1912)
+    - PIMPLE pressure-velocity coupling on p_rgh
+    - optional mesh motion (dynamicFvMesh, e.g. solid-body hull motion)
+    - incompressible turbulence models on the two-phase mixture (laminar,
+      kEpsilon, kOmegaSST, ...) read from constant/turbulenceProperties
+    - fvOptions sources, optional local time stepping (localEuler)
+
+    Built with wmake against Debian's OpenFOAM v1912 (see cfd_solver/README.md).
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dynamicFvMesh.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
+#include "CrankNicolsonDdtScheme.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "CorrectPhi.H"
+#include "fvcSmooth.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "VOF solver (two incompressible immiscible phases) with optional"
+        " mesh motion, turbulence and fvOptions; icefoam-dem project."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createDynamicFvMesh.H"
+    #include "initContinuityErrs.H"
+    #include "createDyMControls.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "initCorrectPhi.H"
+    #include "createUfIfPresent.H"
+
+    turbulence->validate();
+
+    if (!LTS)
+    {
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readDyMControls.H"
+
+        if (LTS)
+        {
+            #include "setRDeltaT.H"
+        }
+        else
+        {
+            #include "CourantNo.H"
+            #include "alphaCourantNo.H"
+            #include "setDeltaT.H"
+        }
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            // Move the mesh (hull), then refresh geometry-dependent fields
+            if (pimple.firstIter() || moveMeshOuterCorrectors)
+            {
+                mesh.update();
+
+                if (mesh.changing())
+                {
+                    // Old compression flux is invalid after a topology change
+                    if (mesh.topoChanging())
+                    {
+                        talphaPhi1Corr0.clear();
+                    }
+
+                    gh = (g & mesh.C()) - ghRef;
+                    ghf = (g & mesh.Cf()) - ghRef;
+
+                    if (correctPhi)
+                    {
+                        // Absolute flux from the mapped face velocity,
+                        // made divergence-free, then relative to the mesh
+                        phi = mesh.Sf() & Uf();
+                        #include "correctPhi.H"
+                        fvc::makeRelative(phi, U);
+                        mixture.correct();
+                    }
+
+                    if (checkMeshCourantNo)
+                    {
+                        #include "meshCourantNo.H"
+                    }
+                }
+            }
+
+            // Phase fraction (MULES), then mixture properties
+            #include "alphaControls.H"
+            #include "alphaEqnSubCycle.H"
+            mixture.correct();
+
+            if (pimple.frozenFlow())
+            {
+                continue;
+            }
+
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                turbulence->correct();
+            }
+        }
+
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+// ************************************************************************* //

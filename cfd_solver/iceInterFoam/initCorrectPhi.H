@@ -1,0 +1,29 @@
+// 1/A of the momentum equation, kept across steps if correctPhi is on
+// (needed to correct the flux after mesh motion); initial flux correction.
+
+tmp<volScalarField> rAU;
+
+if (correctPhi)
+{
+    rAU = new volScalarField
+    (
+        IOobject("rAU", runTime.timeName(), mesh,
+                 IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar("rAU", dimTime/dimDensity, 1)
+    );
+
+    #include "correctPhi.H"
+}
+else
+{
+    CorrectPhi
+    (
+        U, phi, p_rgh,
+        dimensionedScalar("rAUf", dimTime/rho.dimensions(), 1),
+        geometricZeroField(),
+        pimple
+    );
+
+    #include "continuityErrs.H"
+}
