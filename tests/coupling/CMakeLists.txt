@@ -1,0 +1,31 @@
+# Tests of the one-way fluid coupling: force models (GoogleTest) and
+# fix fluid/force in LIGGGHTS (a floating ice sphere against heave physics).
+include(GoogleTest)
+
+add_executable(test_coupling_force_models test_force_models.cpp)
+target_link_libraries(test_coupling_force_models PRIVATE ice_coupling GTest::gtest_main)
+gtest_discover_tests(test_coupling_force_models TEST_PREFIX "coupling." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "coupling;unit" TIMEOUT 30)
+
+# Debian's python3 (numpy etc.) lives in /usr/bin; the script itself needs only the standard library.
+find_program(ICE_COUPLING_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ICE_COUPLING_PYTHON)
+  find_program(ICE_COUPLING_PYTHON NAMES python3 REQUIRED)
+endif()
+set(heave_script ${CMAKE_CURRENT_SOURCE_DIR}/fluid_force_heave_test.py)
+set(heave_common --binary $<TARGET_FILE:liggghts-ice> --source-dir ${CMAKE_SOURCE_DIR}
+  --mpiexec ${MPIEXEC_EXECUTABLE})
+
+add_test(NAME coupling.fix_fluid_force.heave_np1
+  COMMAND ${ICE_COUPLING_PYTHON} ${heave_script} ${heave_common} --np 1
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/heave_np1)
+# -np 2 (each rank owns two spheres) and the same trajectories as -np 1
+add_test(NAME coupling.fix_fluid_force.heave_np2
+  COMMAND ${ICE_COUPLING_PYTHON} ${heave_script} ${heave_common} --np 2 --compare-np 1
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/heave_np2)
+add_test(NAME coupling.fix_fluid_force.errors
+  COMMAND ${ICE_COUPLING_PYTHON} ${heave_script} ${heave_common} --mode errors
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/errors)
+set_tests_properties(coupling.fix_fluid_force.heave_np1 coupling.fix_fluid_force.heave_np2
+  coupling.fix_fluid_force.errors PROPERTIES LABELS "coupling;liggghts" TIMEOUT 120)
+set_tests_properties(coupling.fix_fluid_force.heave_np2 PROPERTIES PROCESSORS 2)
