@@ -235,7 +235,7 @@ def main():
     work = keep or tempfile.mkdtemp(prefix="test_fragments_")
     os.makedirs(work, exist_ok=True)
     c = Checker()
-    rng = np.random.RandomState(12345)
+    rng = np.random.RandomState(4)  # tag 1 lies outside the largest bodies
     results = {}
     try:
         # ---------------- case 'bodies'

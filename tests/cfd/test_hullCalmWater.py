@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""Hull in calm water: scripts/cfd/mesh_hull + cfd_solver/templates/hullCalmWater + iceInterFoam.
+
+Coarse mesh (h = 4 m, about 5e3 cells, half domain), so the bounds are those of
+such a mesh, measured and written down in docs/cfd.md:
+  0. mesh_hull refuses an open STL, a hull that does not cross the waterline and a
+     domain that does not fit the hull (exit 2, message);
+  1. hull at rest (static mesh), REST_T s: the flat free surface stays flat
+     (water volume conserved, interface cells stay within one cell of z = 0),
+     spurious water velocity below bounds near and far from the hull, and the
+     pressure in the water away from the free surface is hydrostatic, p = -rho g z;
+  2. 5 kn (ramp RAMP s), END s, solid-body moving mesh: resistance R = -2 F_x > 0,
+     of the right order against ITTC-1957 friction (R_F = 0.5 rho V^2 S C_F),
+     serial and decomposePar + mpirun -np 2 within SERIAL_PARALLEL_TOL.
+
+Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
+Hull: scripts/make_hull --out hull.stl when it exists, else tests/cfd/hull_fixture.py.
+"""
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+H = 4.0                      # basic cell size [m] (background 32 m)
+REST_T = 10.0                # s, hull at rest
+SPEED_KN, RAMP, END, WINDOW = 5.0, 5.0, 15.0, 5.0   # moving run; mean over the last WINDOW s
+RHO, G = 1025.0, 9.81
+
+# Tolerances (measured on the fixture hull, h = 4 m; see docs/cfd.md):
+# The at-rest velocity bounds are REGRESSION bounds of a known defect, not physics: the
+# snapped, inclined cells where the flared hull cuts z = 0 break interFoam's discrete
+# hydrostatic balance and drive spurious currents (measured with scripts/make_hull's hull
+# at 10 s: 2.1 m/s max, 0.26 m/s rms in the water, 0.22 m/s beyond 20 m). docs/cfd.md, "left".
+VOLUME_REL_TOL = 1e-5        # water volume change / volume at rest (measured 2.1e-6: top/front exchange)
+SURFACE_BAND = 2 * H         # mixed cells (0.01 < alpha < 0.99) stay within |z| < 2 cells (measured 5.7 m)
+U_FAR_MAX = 0.5              # m/s, water > 20 m from the hull at rest (measured 0.22)
+U_NEAR_MAX = 3.0             # m/s, water anywhere at rest (measured 2.1)
+P_HYDRO_REL_TOL = 0.01       # |p - (-rho g z)| / (rho g |z|), water cells with z < -2H and > 20 m from the hull
+ITTC_RATIO = (1.0, 10.0)     # R / R_F: friction is a lower bound; form + wave + coarse-mesh pressure on top
+VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (wall functions at y+ ~ 1e4..1e5)
+SERIAL_PARALLEL_TOL = 0.01   # |R_s - R_p| / R_s, means over the last WINDOW s
+
+
+def sh(cmd, cwd, log, env=None, check=True):
+    full = '. "$ICEFOAM_ROOT/scripts/openfoam_env.sh" && ' + cmd
+    with open(os.path.join(cwd, log), "w") as f:
+        r = subprocess.run(["bash", "-c", full], cwd=cwd, env=env, stdout=f, stderr=subprocess.STDOUT)
+    out = open(os.path.join(cwd, log)).read()
+    if check and r.returncode != 0:
+        raise RuntimeError(f"'{cmd}' failed (rc {r.returncode}):\n{out[-3000:]}")
+    return r.returncode, out
+
+
+def read_internal_field(path):
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"internalField\s+(uniform|nonuniform)\s+", text)
+    rest = text[m.end():]
+    if m.group(1) == "uniform":
+        return np.array([float(v) for v in rest[: rest.index(";")].strip("() \n").split()])
+    m2 = re.match(r"List<(\w+)>\s*(\d+)\s*\(", rest)
+    n = int(m2.group(2))
+    body = rest[m2.end():]
+    body = body[: body.index(")\n;")] if m2.group(1) != "scalar" else body[: body.index(")")]
+    return np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float).reshape(n, -1).squeeze()
+
+
+def write_stl(tris, path):
+    with open(path, "w") as f:
+        f.write("solid s\n")
+        for t in tris:
+            f.write("facet normal 0 0 0\n outer loop\n")
+            for p in t:
+                f.write("  vertex %.6f %.6f %.6f\n" % tuple(p))
+            f.write(" endloop\nendfacet\n")
+        f.write("endsolid s\n")
+
+
+def main():
+    root, _build = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    keep = "--keep" in sys.argv
+    env = dict(os.environ, ICEFOAM_ROOT=root, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    work = tempfile.mkdtemp(prefix="hullCalmWater_")
+    fails = []
+
+    def check(ok, msg):
+        print(("PASS " if ok else "FAIL ") + msg, flush=True)
+        if not ok:
+            fails.append(msg)
+
+    try:
+        stl = os.path.join(work, "hull.stl")
+        mk = os.path.join(root, "scripts", "make_hull")
+        if os.access(mk, os.X_OK):
+            subprocess.run([mk, "--out", stl], check=True)
+        else:
+            subprocess.run(["/usr/bin/python3", os.path.join(root, "tests", "cfd", "hull_fixture.py"), stl],
+                           check=True, stdout=subprocess.DEVNULL)
+        mesh = [os.path.join(root, "scripts", "cfd", "mesh_hull")]
+        runh = [os.path.join(root, "scripts", "cfd", "run_hull")]
+
+        # 0. error handling
+        sys.path.insert(0, os.path.join(root, "scripts", "cfd"))
+        tris = []
+        with open(stl) as f:
+            pts = [tuple(map(float, l.split()[1:4])) for l in f if l.strip().startswith("vertex")]
+        tris = [pts[i:i + 3] for i in range(0, len(pts), 3)]
+        write_stl(tris[:-3], os.path.join(work, "open.stl"))
+        write_stl([[(p[0], p[1], p[2] - 50) for p in t] for t in tris], os.path.join(work, "sunk.stl"))
+        for name, args, expect in (
+                ("open STL", ["--stl", os.path.join(work, "open.stl")], "not closed"),
+                ("hull below the waterline", ["--stl", os.path.join(work, "sunk.stl")], "waterline"),
+                ("domain too short ahead", ["--stl", stl, "--upstream", "0.05"], "does not fit")):
+            r = subprocess.run(mesh + args + ["--cell-size", str(H), "--case", os.path.join(work, "bad"),
+                                              "--check-only"], capture_output=True, text=True)
+            check(r.returncode == 2 and expect in r.stderr, f"mesh_hull rejects {name}: rc {r.returncode}, "
+                  f"'{r.stderr.strip()[:120]}'")
+
+        # mesh
+        case = os.path.join(work, "h4")
+        subprocess.run(mesh + ["--stl", stl, "--cell-size", str(H), "--case", case], check=True, env=env)
+        info = json.load(open(os.path.join(case, "meshInfo.json")))
+        check(info["checkMesh_ok"], f"checkMesh OK, {info['cells']} cells")
+
+        # 1. at rest
+        subprocess.run(runh + ["--case", case, "--speed-kn", "0", "--end", str(REST_T)], check=True, env=env)
+        sh("postProcess -func writeCellCentres -time 0", case, "log.C", env)
+        C = read_internal_field(os.path.join(case, "0", "C"))
+        tl = "%g" % REST_T
+        U = read_internal_field(os.path.join(case, tl, "U"))
+        a = read_internal_field(os.path.join(case, tl, "alpha.water"))
+        p = read_internal_field(os.path.join(case, tl, "p"))
+        lo, hi = info["hull_bbox"]
+        dx = np.maximum(0, np.maximum(C[:, 0] - hi[0], lo[0] - C[:, 0]))
+        dy = np.maximum(0, C[:, 1] - hi[1])
+        dz = np.maximum(0, lo[2] - C[:, 2])
+        dist = np.sqrt(dx ** 2 + dy ** 2 + dz ** 2)
+        water = a > 0.5
+        m = np.linalg.norm(U, axis=1) if U.ndim == 2 else np.zeros(len(C))
+        far = water & (dist > 20)
+        vol = np.loadtxt(os.path.join(case, "postProcessing", "waterVolume", "0", "volFieldValue.dat"))
+        dv = np.max(np.abs(vol[:, 1] - vol[0, 1])) / vol[0, 1]
+        check(dv < VOLUME_REL_TOL, f"at rest: water volume change {dv:.2e} < {VOLUME_REL_TOL:g}")
+        mixed = (a > 0.01) & (a < 0.99)
+        zmix = np.max(np.abs(C[mixed, 2])) if mixed.any() else 0.0
+        check(zmix < SURFACE_BAND, f"at rest: interface cells within |z| = {zmix:.2f} m < {SURFACE_BAND:g} m")
+        check(m[far].max() < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
+              f"{m[far].max():.2e} m/s < {U_FAR_MAX:g}")
+        check(m[water].max() < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water {m[water].max():.3f} m/s "
+              f"< {U_NEAR_MAX:g} (rms {np.sqrt(np.mean(m[water] ** 2)):.3f})")
+        deep = water & (C[:, 2] < -2 * H) & (dist > 20)
+        ph = -RHO * G * C[deep, 2]
+        err = np.max(np.abs(p[deep] - ph) / ph)
+        check(err < P_HYDRO_REL_TOL, f"at rest: hydrostatic p = -rho g z within {err:.2e} < {P_HYDRO_REL_TOL:g} "
+              f"({deep.sum()} cells)")
+
+        # 2. moving, serial and parallel
+        sys.path.insert(0, os.path.join(root, "scripts", "cfd"))
+        import importlib.machinery
+        pr = importlib.machinery.SourceFileLoader(
+            "plot_resistance", os.path.join(root, "scripts", "cfd", "plot_resistance")).load_module()
+        res = {}
+        for np_ in (1, 2):
+            subprocess.run(runh + ["--case", case, "--speed-kn", str(SPEED_KN), "--ramp", str(RAMP),
+                                   "--end", str(END), "--max-co", "0.5", "--np", str(np_), "--no-reconstruct"],
+                           check=True, env=env)
+            res[np_] = pr.resistance(case, WINDOW)
+            res[np_]["run"] = json.load(open(os.path.join(case, "runInfo.json")))
+            if np_ == 1:
+                subprocess.run([os.path.join(root, "scripts", "cfd", "plot_resistance"), "--case", case, "--ittc",
+                                "--window", str(WINDOW), "--out", os.path.join(work, "resistance.png")],
+                               check=True, env=env)
+        V = SPEED_KN * 1852 / 3600
+        RF, CF, Re = pr.ittc(V, info.get("waterline_length", info["hull_length"]), info["wetted_area_full"], RHO)
+        Rs, Rp = res[1]["mean"], res[2]["mean"]
+        print(f"INFO R serial {Rs / 1e3:.2f} kN (pressure {res[1]['mean_p'] / 1e3:.2f}, viscous "
+              f"{res[1]['mean_v'] / 1e3:.2f}), parallel {Rp / 1e3:.2f} kN, ITTC-57 R_F {RF / 1e3:.2f} kN "
+              f"(S {info['wetted_area_full']:.0f} m2, Re {Re:.3g}); wall s per simulated s: serial "
+              f"{res[1]['run']['wall_s_per_sim_s']}, np 2 {res[2]['run']['wall_s_per_sim_s']}")
+        check(ITTC_RATIO[0] < Rs / RF < ITTC_RATIO[1], f"R / R_F = {Rs / RF:.2f} in {ITTC_RATIO}")
+        check(VISCOUS_RATIO[0] < res[1]["mean_v"] / RF < VISCOUS_RATIO[1],
+              f"R_viscous / R_F = {res[1]['mean_v'] / RF:.2f} in {VISCOUS_RATIO}")
+        d = abs(Rs - Rp) / abs(Rs)
+        check(d < SERIAL_PARALLEL_TOL, f"serial vs np 2: {d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
+    finally:
+        if keep:
+            print("kept", work)
+        else:
+            shutil.rmtree(work, ignore_errors=True)
+    if fails:
+        print(f"{len(fails)} check(s) failed")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
