@@ -1,4 +1,4 @@
-foreach(dir cfd coupling geometry liggghts resistance)
+foreach(dir cases cfd coupling geometry liggghts resistance)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

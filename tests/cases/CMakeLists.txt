@@ -1,0 +1,4 @@
+# End-to-end runs of cases/ (CI smoke versions only; full cases are benchmarks).
+add_test(NAME cases.ship_smoke
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_smoke.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cases.ship_smoke PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")

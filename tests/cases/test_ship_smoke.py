@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""End to end: the ship_smoke case (hull, ice sheet, bonded DEM in still water, moving
+hull, post-processing) runs on 2 ranks in a copy of the case and breaks ice:
+ - no ice force before the stem reaches the ice edge (t < start_gap / speed);
+ - after first contact the hull meets a positive mean resistance, and bonds break;
+ - the ice pushes the hull aft and up on average (the bow rides onto the ice);
+ - the outputs a user looks for exist: resistance.txt with a header, the plot,
+   summary.json, VTK files of ice and hull, restart files.
+Usage: test_ship_smoke.py REPO_ROOT WORK_DIR"""
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+root, work = sys.argv[1], sys.argv[2]
+case = os.path.join(work, "ship_smoke")
+shutil.rmtree(case, ignore_errors=True)
+os.makedirs(case)
+shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
+                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+p = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case"), case, "--np", "2",
+                    "--no-setup"], capture_output=True, text=True, errors="replace")
+print(p.stdout[-3000:], p.stderr[-2000:])
+if p.returncode != 0:
+    sys.exit("FAIL the case did not run (exit %d)" % p.returncode)
+
+fails = []
+
+
+def check(name, ok, detail=""):
+    print("%-4s %s %s" % ("ok" if ok else "FAIL", name, detail))
+    if not ok:
+        fails.append(name)
+
+
+post = os.path.join(case, "DEM", "post")
+header = open(os.path.join(post, "resistance.txt")).read().splitlines()[1]
+check("resistance.txt has a header naming its columns", header.startswith("# time stem_x Fx"), header)
+data = np.loadtxt(os.path.join(post, "resistance.txt"), comments="#")
+summary = json.load(open(os.path.join(post, "summary.json")))
+t, fx, fz = data[:, 0], data[:, 2], data[:, 4]
+before = t < 0.95 * summary["t_first_contact_s"]
+check("no ice force before the stem reaches the ice", np.all(fx[before] == 0) and np.all(fz[before] == 0))
+after = t > summary["t_first_contact_s"]
+check("mean ice resistance after contact is positive", -fx[after].mean() > 0, "%.3g N" % -fx[after].mean())
+check("the ice pushes the hull up on average (bow riding onto the ice)", fz[after].mean() > 0, "%.3g N" % fz[after].mean())
+check("bonds break", summary["bonds_broken"] > 10, "%d" % summary["bonds_broken"])
+check("VTK files of ice and hull", len(glob.glob(os.path.join(post, "ice_*.vtk"))) > 1
+      and len(glob.glob(os.path.join(post, "hull_*.vtk"))) > 1)
+check("restart files", len(glob.glob(os.path.join(post, "ship.*.restart"))) > 1)
+check("resistance plot", os.path.getsize(os.path.join(post, "resistance.png")) > 10000)
+if fails:
+    sys.exit("%d check(s) failed" % len(fails))
+print("all checks passed")
