@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Cost of fix bond/parallel: a two-layer HCP sheet of 0.75 m spheres (paper
 properties, about 10^4 particles) at rest, run with bonds and with Hertz contacts
 only, in the same invocation; reports particle-steps per second and their ratio.

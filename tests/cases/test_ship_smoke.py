@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """End to end: the ship_smoke case (hull, ice sheet, bonded DEM in still water, moving
 hull, post-processing) runs on 2 ranks in a copy of the case and breaks ice:
  - no ice force before the stem reaches the ice edge (t < start_gap / speed);

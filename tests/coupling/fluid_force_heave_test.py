@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """LIGGGHTS checks of `fix fluid/force` (still water) against floating-body physics.
 
 Writes LIGGGHTS inputs, runs build/bin/liggghts-ice under mpirun, parses the

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A chain of bonded spheres is an Euler-Bernoulli beam of bending stiffness E*I_bond.
 Cantilever with an end load: tip deflection FL^3/(3EI). Simply supported beam with a
 central load (three-point bending): FL^3/(48EI).

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Two bonded spheres loaded in tension, shear, torsion and bending at a constant
 rate: the bond load follows the parallel-bond stiffness and the bond ruptures when
 sigma = F_n/A + |M_b| R/I or tau = |F_s|/A + |M_t| R/J reaches its strength.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A bonded plate broken in three-point bending, with bonds failing across the
 boundary between two subdomains:
  - mpirun -np 1 and -np 2 break the same number of bonds and end with the same positions;

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """liggghts-ice behaves like the stock liggghts front end, with our styles added:
 -help lists them, input comes from -in or stdin, -var sets variables, -log and
 -screen redirect output, unknown styles give LIGGGHTS's usual error.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A bonded two-layer ice sheet (HCP, 0.75 m spheres, 900 kg/m^3) released 2 cm above
 its equilibrium in still water (1025 kg/m^3) settles at its hydrostatic draft: submerged volume / volume =
 rho_i/rho_w (2 %), centre height at the static equilibrium of the spheres' caps (2 %

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The force that fix mesh/surface/stress reports on the hull is equal and opposite to
 the wall forces on the particles:
  - spheres resting on a plate under gravity: the plate carries their weight

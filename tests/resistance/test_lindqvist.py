@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Lindqvist's formula, checked against limits that follow from its derivation and
 against the ice-tank resistance of the paper's hull (Ni et al. 2020, Sec. 3).
 Usage: test_lindqvist.py REPO_ROOT"""
