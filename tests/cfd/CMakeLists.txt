@@ -16,7 +16,8 @@ set_tests_properties(cfd_damBreakTiny_serial_vs_parallel PROPERTIES
 add_test(NAME cfd_hullCalmWater
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_hullCalmWater.py"
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
-# Disabled until the spurious waterline currents of the snapped mesh are removed: it fails
-# its resistance (> ITTC friction) and serial-vs-parallel (1 %) checks (see docs/cfd.md).
+# Disabled: the spurious waterline currents are removed (at rest |U| ~ 1e-13 m/s) and the
+# resistance checks pass, but serial vs np 2 differ by 8 % (tolerance 1 %; not yet understood,
+# see docs/cfd.md "ctest"); kept disabled rather than loosening the tolerance.
 set_tests_properties(cfd_hullCalmWater PROPERTIES
     TIMEOUT 600 PROCESSORS 2 LABELS "cfd;mpi" DISABLED TRUE)

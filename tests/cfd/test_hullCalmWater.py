@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Hull in calm water: scripts/cfd/mesh_hull + cfd_solver/templates/hullCalmWater + iceInterFoam.
 
-Coarse mesh (h = 4 m, about 5e3 cells, half domain), so the bounds are those of
-such a mesh, measured and written down in docs/cfd.md:
+Coarse mesh (h = 4 m, about 5e3 cells, half domain); bounds and measured values in
+docs/cfd.md:
   0. mesh_hull refuses an open STL, a hull that does not cross the waterline and a
      domain that does not fit the hull (exit 2, message);
   1. hull at rest (static mesh), REST_T s: the flat free surface stays flat
@@ -32,18 +32,20 @@ REST_T = 10.0                # s, hull at rest
 SPEED_KN, RAMP, END, WINDOW = 5.0, 5.0, 15.0, 5.0   # moving run; mean over the last WINDOW s
 RHO, G = 1025.0, 9.81
 
-# Tolerances (measured on the fixture hull, h = 4 m; see docs/cfd.md):
-# The at-rest velocity bounds are REGRESSION bounds of a known defect, not physics: the
-# snapped, inclined cells where the flared hull cuts z = 0 break interFoam's discrete
-# hydrostatic balance and drive spurious currents (measured with scripts/make_hull's hull
-# at 10 s: 2.1 m/s max, 0.26 m/s rms in the water, 0.22 m/s beyond 20 m). docs/cfd.md, "left".
-VOLUME_REL_TOL = 1e-5        # water volume change / volume at rest (measured 2.1e-6: top/front exchange)
-SURFACE_BAND = 2 * H         # mixed cells (0.01 < alpha < 0.99) stay within |z| < 2 cells (measured 5.7 m)
-U_FAR_MAX = 0.5              # m/s, water > 20 m from the hull at rest (measured 0.22)
-U_NEAR_MAX = 3.0             # m/s, water anywhere at rest (measured 2.1)
-P_HYDRO_REL_TOL = 0.01       # |p - (-rho g z)| / (rho g |z|), water cells with z < -2H and > 20 m from the hull
+# Tolerances (make_hull hull, h = 4 m; measured values in docs/cfd.md, "Measured"):
+# At rest the calm water is an exact discrete equilibrium once no cell straddles z = 0
+# (mesh_hull pins the snapped waterline points, scripts/cfd/pin_waterline), snGrad(rho) is
+# uncorrected and the time step stays below ~0.5 sqrt(h/g) (run_hull's default 0.4 sqrt(h/g)):
+# measured 6e-14 m/s at 10 s (was 2.1 m/s with the plain snapped mesh). The bounds are physics:
+# 1 % of the 5 kn ship speed anywhere in the water, no mixed cells, volume to round-off.
+V_SHIP = SPEED_KN * 1852 / 3600
+VOLUME_REL_TOL = 1e-9        # water volume change / volume at rest (measured 0)
+SURFACE_BAND = 1e-6          # mixed cells (0.01 < alpha < 0.99) at rest: none (measured none)
+U_FAR_MAX = 0.001 * V_SHIP   # m/s, water > 20 m from the hull at rest (measured 6e-14)
+U_NEAR_MAX = 0.01 * V_SHIP   # m/s, water anywhere at rest (measured 6e-14)
+P_HYDRO_REL_TOL = 1e-4       # |p - (-rho g z)| / (rho g |z|), water cells with z < -2H and > 20 m from the hull
 ITTC_RATIO = (1.0, 10.0)     # R / R_F: friction is a lower bound; form + wave + coarse-mesh pressure on top
-VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (wall functions at y+ ~ 1e4..1e5)
+VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (Spalding wall function at y+ ~ 1e4..1e5; measured 0.81)
 SERIAL_PARALLEL_TOL = 0.01   # |R_s - R_p| / R_s, means over the last WINDOW s
 
 
@@ -149,7 +151,8 @@ def main():
         check(dv < VOLUME_REL_TOL, f"at rest: water volume change {dv:.2e} < {VOLUME_REL_TOL:g}")
         mixed = (a > 0.01) & (a < 0.99)
         zmix = np.max(np.abs(C[mixed, 2])) if mixed.any() else 0.0
-        check(zmix < SURFACE_BAND, f"at rest: interface cells within |z| = {zmix:.2f} m < {SURFACE_BAND:g} m")
+        check(zmix < SURFACE_BAND, f"at rest: {int(mixed.sum())} mixed cells, up to |z| = {zmix:.2f} m "
+              f"(< {SURFACE_BAND:g} m: the surface stays on the z = 0 faces)")
         check(m[far].max() < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
               f"{m[far].max():.2e} m/s < {U_FAR_MAX:g}")
         check(m[water].max() < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water {m[water].max():.3f} m/s "
