@@ -2,42 +2,51 @@
 """Flexural strength of a bonded ice beam against the bond strength (issue 3).
 
 For each packing (random, hcp) and layer count N, a bar is cut from level ice
-with scripts/make_level_ice (default 12 m long, 2 m wide, N layers of
-0.75 m spheres, free side faces), bonded with fix bond/parallel (the paper's
-bond: E = 1 GPa, k_n/k_s = 2.5, sigma_t = tau_s = 3 MPa, gap 0.0075 m) and
-broken in three-point bending, no gravity, no water:
+with scripts/make_level_ice (default 12 m long, 2 m wide, N layers of 0.75 m
+spheres, free side faces), bonded with fix bond/parallel (the paper's bond:
+E = 1 GPa, k_n/k_s = 2.5, sigma_t = tau_s = 3 MPa, gap 0.0075 m) and broken in
+three-point bending, no gravity, no water:
 
   supports  two frictionless rigid rollers under the bar (wall/gran primitive
-            ycylinder, radius 0.2 m, axis along y) near both ends, placed so
-            the lowest spheres just touch them; they push only, carry no
-            moment (a simply supported span S).
-  load      the top-layer spheres within 0.4 m of x = L/2 are moved rigidly
-            down at a constant slow speed (fix move linear); the load F is
-            the z force the rest of the bar exerts on them, fcm(middle,z).
+            ycylinder, radius 0.2 m, axis along y) at x = inset and L - inset
+            (inset 0.75 m random; hcp: the inset within 0.375 m of 0.75 m at
+            which a roller touches the most bottom spheres, i.e. midway between
+            the staggered rows), placed so the lowest sphere just touches; they
+            push only and carry no moment: a simply supported span S.
+  load      the top spheres within 0.4 m of x = L/2 are moved rigidly down at a
+            constant slow speed (fix move linear, default 0.01 m/s); the load F
+            is the z force the rest of the bar exerts on them, fcm(middle,z),
+            printed as its mean over each print interval.
 
-The run stops once the load has dropped below 30 % of its peak after bonds
-broke (or at a deflection cap). F_max is the peak load; the flexural strength
-from beam theory for a rectangular section is
+The run stops once the load has fallen below 30 % of its peak after bonds broke
+(or at --max-deflection of travel). Beam theory for a rectangular section gives
 
-  sigma_f = 3 F_max S / (2 b h^2)
+  sigma = 3 F S / (2 b h^2)
 
 with h the sheet thickness from make_level_ice's json (N d random,
-d (1 + (N - 1) sqrt(2/3)) hcp) and b the bar's width over the sphere surfaces
-(max(y + r) - min(y - r)). The elastic slope k = dF/d(delta) (delta = load
-point minus mean support-sphere displacement, fitted between 10 % and 50 % of
-F_max before the first bond breaks) gives an apparent Euler-Bernoulli modulus
-E_eff = k S^3 / (48 I), I = b h^3 / 12 (shear deflection included, not
-separated). The first bending period T1 = 2 pi / omega1, omega1 =
-(pi/S)^2 sqrt(E_eff I / mu) (mu: mass per length) is reported next to the time
-to peak to show the loading is quasi-static.
+d (1 + (N - 1) sqrt(2/3)) hcp) and b the width over the sphere surfaces
+(max(y + r) - min(y - r); the period for a strip).
+
+  sigma_f   first failure: F_max = the load just before the first bond breaks
+            (in these beams the first break is also the first load drop)
+  peak      the largest load before the collapse (running median over --smooth
+            samples, so the ringing after breaks does not count); above F_max
+            where the bar carries more load after the first cracks; this part
+            depends on the bond damping, sigma_f does not
+  E_eff     apparent Euler-Bernoulli modulus k S^3 / (48 I), I = b h^3 / 12,
+            from the slope k = dF/d(delta) between 10 % and 50 % of F_max
+            (delta = load point travel minus the support spheres'; shear
+            deflection is not separated)
+  T1        first bending period of the simply supported beam with E_eff,
+            2 pi / ((pi/S)^2 sqrt(E_eff I / mu)), mu the mass per length: the
+            time to failure / T1 shows how quasi-static the loading is
 
 --geometry strip runs the same test on a strip periodic in y (no side faces,
-b = the period): the bulk sheet's value, without the edge spheres' missing
-bonds.
+b = the period, default 3 m; hcp rounds it to 2.598 m): the plate's value,
+without the edge spheres' missing bonds.
 
-Usage: flexural_strength.py [--binary B] [--layers 1 2 3] [--packing random hcp]
-                            [--geometry bar] [--out docs/flexural_strength.md]
-Prints a markdown table (and writes it to --out when given)."""
+Prints markdown tables (and puts them into --out, between the markers if the
+file has them). Results of one run: docs/flexural_strength.md."""
 import argparse
 import json
 import math
@@ -88,13 +97,11 @@ group middle id {middle}
 group supL id {supl}
 group supR id {supr}
 group free subtract all middle
-# ycylinder arguments: radius, z of the axis, x of the axis
-fix rollL all wall/gran model hertz tangential history primitive type 2 ycylinder {rc} {zl:.12g} {xl:.12g}
-fix rollR all wall/gran model hertz tangential history primitive type 2 ycylinder {rc} {zr:.12g} {xr:.12g}
 fix integ free nve/sphere
 fix load middle move linear 0 0 {vz}
 variable t equal time
 variable F equal fcm(middle,z)
+{support_fixes}
 variable zm equal xcm(middle,z)
 variable zs equal 0.5*(xcm(supL,z)+xcm(supR,z))
 variable nb equal f_bonds[1]
@@ -124,6 +131,8 @@ if "${{stop}} > 0.5" then "jump SELF done"
 next i
 jump SELF loop
 label done
+# a little more after the stop, so the record shows the collapse
+run {post} pre no post no
 dump d1 all custom 1 final.dump id x y z f_bonds
 run 0
 """
@@ -200,6 +209,10 @@ def run_case(args, packing, layers, geom, seed):
     zl, supl = roller(x, r, xl)
     zr, supr = roller(x, r, xr)
     S = xr - xl
+    # ycylinder arguments: radius, z of the axis, x of the axis
+    support_fixes = "\n".join(
+        "fix roll%s all wall/gran model hertz tangential history primitive type 2 ycylinder %g %.12g %.12g"
+        % (side, R_ROLLER, zc, xc) for side, zc, xc in (("L", zl, xl), ("R", zr, xr)))
     middle = np.nonzero((np.abs(x[:, 0] - 0.5 * L) <= 0.4 + 1e-9) & (x[:, 2] + r >= top - 0.1 * D))[0]
     if len(middle) == 0:
         sys.exit("%s %d: no top sphere within 0.4 m of mid-span" % (packing, layers))
@@ -216,9 +229,9 @@ def run_case(args, packing, layers, geom, seed):
         ybc=ybc, dt=args.dt, bonds=BONDS.format(E=E_BOND, s=args.bond_strength),
         damping=" damping %g" % args.bond_damping if args.bond_damping > 0 else "",
         middle=" ".join(str(ids[k]) for k in middle), supl=" ".join(str(ids[k]) for k in supl),
-        supr=" ".join(str(ids[k]) for k in supr), rc=R_ROLLER, zl=zl, xl=xl, zr=zr, xr=xr,
+        supr=" ".join(str(ids[k]) for k in supr), support_fixes=support_fixes,
         vz=-args.speed, every=args.every, thermo=chunk * 20, chunk=chunk,
-        chunks=max(1, steps_total // chunk))
+        chunks=max(1, steps_total // chunk), post=chunk * 4)
     t0 = time.time()
     wd, out = lr.run(args.binary, script, nprocs=1, workdir=workdir, timeout=args.timeout)
     seconds = time.time() - t0
@@ -231,6 +244,7 @@ def run_case(args, packing, layers, geom, seed):
     res.update(
         packing=packing, layers=layers, geometry=geom, seed=seed if packing == "random" else None,
         particles=len(x), thickness=h, width=b, span=S, roller_x=(xl, xr), loaded=len(middle),
+        support_spheres=(len(supl), len(supr)),
         coordination=info["mean_coordination"], unbonded=info["unbonded"], speed=args.speed,
         bond_strength=args.bond_strength, bond_damping=args.bond_damping,
         bonds_per_particle=res["bonds"] / len(x),
@@ -331,7 +345,9 @@ def main():
                     help="random packing seeds, one bar each (default 1 2 3)")
     ap.add_argument("--length", type=float, default=12.0, help="bar length L (m), default 12")
     ap.add_argument("--width", type=float, default=2.0, help="bar: sheet width given to make_level_ice (m)")
-    ap.add_argument("--strip-width", type=float, default=2.6, help="strip: period in y (m; hcp rounds it)")
+    ap.add_argument("--strip-width", type=float, default=3.0,
+                    help="strip: period in y (m), default 3 (hcp rounds it to 4 rows, 2.598 m; a random "
+                    "packing with a period commensurate with the hexagonal lattice, e.g. 2.6 m, can crystallise)")
     ap.add_argument("--inset", type=float, default=None,
                     help="roller distance from the bar ends (m); default: 0.75 random, hcp: searched within "
                     "0.375 m of 0.75 for the most spheres touching")
