@@ -10,6 +10,9 @@ FixStyle(bond/parallel,FixBondParallel)
 #ifndef LMP_FIX_BOND_PARALLEL_H
 #define LMP_FIX_BOND_PARALLEL_H
 
+#include <cstddef>
+#include <vector>
+
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -21,6 +24,7 @@ class FixBondParallel : public Fix {
   int setmask();
   void init();
   void setup(int);
+  void pre_neighbor();
   void post_force(int);
   double compute_vector(int);
   double extend_cut_ghost();
@@ -41,10 +45,14 @@ class FixBondParallel : public Fix {
   int bond_count(int i) const { return static_cast<int>(nbond[i]); }
   int bond_partner(int i, int k) const { return partner[i][k]; }
 
-  // per-bond history: rest length, normal stiffness per area E/L0, normal force,
-  // shear force (3), twisting moment, bending moment (3); forces and moments act
-  // on the higher-tag atom
+  // per-bond data, in the order of the exchange and restart records (which lead with
+  // the partner tag): rest length, normal stiffness per area E/L0, then the history:
+  // normal force, shear force (3), twisting moment, bending moment (3); forces and
+  // moments act on the higher-tag atom
   enum { L0 = 0, KN = 1, FN = 2, FS = 3, MT = 6, MB = 7, NHIST = 10 };
+  // in memory the two constants (rest) and the history from FN on (one 64-byte
+  // aligned record of NSTATE values per bond) are kept apart
+  enum { NREST = FN, NSTATE = NHIST - FN };
 
  private:
   double youngs_modulus;     // bond Young's modulus E
@@ -63,11 +71,33 @@ class FixBondParallel : public Fix {
   double max_rest_length;
   double *nbond;             // intact bonds per atom (double: dumpable)
   int **partner;             // partner atom tags
-  double **history;          // max_bonds * NHIST values per atom
+  double **rest;             // max_bonds * NREST values per atom: L0, KN
+  double *state;             // NSTATE values per slot, max_bonds slots per atom, 64-byte aligned
+  int state_nmax;            // atoms that state has room for
+
+  double *history(int i, int k) const
+  {
+    return state + (static_cast<std::size_t>(i) * max_bonds + k) * NSTATE;
+  }
 
   // bonds broken so far, counted once per bond (by the owner of the lower tag)
   double broken_tension, broken_shear;
   double vector[5];
+
+  // One bond as this rank evaluates it in a step. The list holds the bonds in the
+  // order of the sequential loop over local atoms i and their slots k (skipping the
+  // higher-tag end of a bond whose atoms are both local), so the loads add up on the
+  // atoms in that order.
+  struct BondRef {
+    int a, b;          // atom indices (local or ghost), tag[a] < tag[b]
+    double *h;         // history copy of the local atom i whose slot this is
+    double *twin;      // the partner's copy when both atoms are local, else NULL
+    double rest_length, kn;
+  };
+  std::vector<BondRef> bonds_now;  // valid until atoms are re-indexed or a bond breaks
+  std::vector<BondRef> chunk;      // the rest of a step in which a bond broke
+  bool bonds_now_valid;
+  bool use_avx2;                   // run the kernel four bonds at a time (the CPU has AVX2)
 
   void create_bonds();
   void check_timestep();
@@ -76,7 +106,14 @@ class FixBondParallel : public Fix {
   int pack_atom(int i, double *buf) const;
   int unpack_atom(int i, const double *buf);
   void apply_bonds(double dt);
-  int evaluate(int a, int b, double dt, double *hist, double *twin);
+  void collect_bonds(int &i, int &k, std::vector<BondRef> &out, std::size_t max);
+  std::size_t evaluate_bonds(const BondRef *e, std::size_t n, double dt, int &mode);
+  template <class T, bool DAMPED> std::size_t evaluate_run(const BondRef *e, std::size_t n, double dt, int &mode);
+  std::size_t evaluate_run_avx2(const BondRef *e, std::size_t n, double dt, int &mode);
+  struct Context;
+  template <class T, bool DAMPED> int evaluate_lanes(const BondRef *e, const Context &c, int &mode);
+  void slot_of(const double *h, int &i, int &k) const;
+  void break_bond(const BondRef &e, int mode);
   double bond_energy() const;
 };
 

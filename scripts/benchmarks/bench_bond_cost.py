@@ -2,7 +2,9 @@
 """Cost of fix bond/parallel: a two-layer HCP sheet of 0.75 m spheres (paper
 properties, about 10^4 particles) at rest, run with bonds and with Hertz contacts
 only, in the same invocation; reports particle-steps per second and their ratio.
-Usage: bench_bond_cost.py [--binary build/bin/liggghts-ice] [--np 1 2] [--steps 2000]"""
+On a shared machine use --repeat N: each run is made N times (alternating Hertz-only
+and bonded) and the fastest of each is kept.
+Usage: bench_bond_cost.py [--binary build/bin/liggghts-ice] [--np 1 2] [--steps 2000] [--repeat 1]"""
 import argparse
 import os
 import re
@@ -16,6 +18,7 @@ parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.R
 parser.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "liggghts-ice"))
 parser.add_argument("--np", type=int, nargs="+", default=[1, 2])
 parser.add_argument("--steps", type=int, default=2000)
+parser.add_argument("--repeat", type=int, default=1, help="runs of each case; the fastest counts")
 args = parser.parse_args()
 
 # lattice hcp 0.75: nearest neighbours 0.75 m apart; z in [0, 0.6] lattice units = 2 layers
@@ -35,13 +38,14 @@ BONDS = ("fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 "
 print("| ranks | particles | bonds/particle | Hertz only (particle-steps/s) | bonded (particle-steps/s) | bonded / Hertz time |")
 print("|---|---|---|---|---|---|")
 for nprocs in args.np:
-    rates = {}
-    for label, bonds in (("hertz", ""), ("bonded", BONDS)):
-        _, out = lr.run(args.binary, SHEET.format(bonds=bonds, steps=args.steps), nprocs=nprocs, timeout=3600)
-        m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
-        loop, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3))
-        rates[label] = atoms * steps / loop
-        if bonds:
-            per_atom = float(re.search(r"\(([0-9.]+) per atom\)", out).group(1))
+    rates = {"hertz": 0.0, "bonded": 0.0}
+    for _ in range(max(1, args.repeat)):
+        for label, bonds in (("hertz", ""), ("bonded", BONDS)):
+            _, out = lr.run(args.binary, SHEET.format(bonds=bonds, steps=args.steps), nprocs=nprocs, timeout=3600)
+            m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
+            loop, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3))
+            rates[label] = max(rates[label], atoms * steps / loop)
+            if bonds:
+                per_atom = float(re.search(r"\(([0-9.]+) per atom\)", out).group(1))
     print("| %d | %d | %.2f | %.3g | %.3g | %.2f |" % (nprocs, atoms, per_atom, rates["hertz"], rates["bonded"],
                                                   rates["hertz"] / rates["bonded"]))
