@@ -6,7 +6,7 @@ import tempfile
 
 import numpy as np
 
-# Paper ice (Ni et al. 2020, Sec. 2.2): 0.75 m spheres, 900 kg/m^3, E = 1 GPa.
+# A granular SI box; the ice contact model (ice_contact) follows it.
 PREAMBLE = """units si
 atom_style granular
 atom_modify map array
@@ -19,20 +19,26 @@ create_box 1 box
 neighbor 0.1 bin
 neigh_modify delay 0
 hard_particles yes
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 {restitution}
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
-pair_style gran model hertz tangential history
-pair_coeff * *
 """
+
+# the paper's ice contact model, shared with the ship cases
+ICE_CONTACT_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common", "DEM",
+                                "in.ice_contact")
+
+
+def ice_contact(restitution=0.5):
+    """The LIGGGHTS lines of the paper's contact model, optionally with another restitution."""
+    with open(ICE_CONTACT_FILE) as f:
+        text = "".join(l for l in f if not l.startswith("#"))
+    return text.replace("coefficientRestitution peratomtypepair 1 0.5",
+                        "coefficientRestitution peratomtypepair 1 %g" % restitution)
 
 MPI_ENV = dict(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
 
 
 def preamble(box, procs="* * *", restitution=0.5):
-    return PREAMBLE.format(box=" ".join(str(b) for b in box), procs=procs, restitution=restitution)
+    return PREAMBLE.format(box=" ".join(str(b) for b in box), procs=procs) + ice_contact(restitution)
 
 
 def run(binary, script, nprocs=1, workdir=None, expect_fail=False, timeout=600):
@@ -40,7 +46,7 @@ def run(binary, script, nprocs=1, workdir=None, expect_fail=False, timeout=600):
     workdir = workdir or tempfile.mkdtemp(prefix="ice_test_")
     with open(os.path.join(workdir, "in.test"), "w") as f:
         f.write(script)
-    cmd = ["mpirun", "-np", str(nprocs), binary, "-in", "in.test", "-log", "log.test"]
+    cmd = ["mpirun", "-np", str(nprocs), os.path.abspath(binary), "-in", "in.test", "-log", "log.test"]
     env = dict(os.environ, **MPI_ENV)
     p = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, timeout=timeout)
     out = (p.stdout + p.stderr).decode(errors="replace")

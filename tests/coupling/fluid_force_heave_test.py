@@ -50,6 +50,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+import liggghts_run  # noqa: E402
+
 R = 0.375
 RHO_I = 900.0
 RHO_W = 1025.0
@@ -108,7 +111,7 @@ def period_with_amplitude(a):
     return T_LIN / (1.0 + (3.0 * be / 8.0 - 5.0 * al * al / 12.0) * a * a)
 
 
-HEADER = """units si
+HEADER_BOX = """units si
 atom_style granular
 atom_modify map array
 boundary f f f
@@ -119,13 +122,8 @@ create_box 1 box
 neighbor 0.1 bin
 neigh_modify delay 0
 hard_particles yes
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
-pair_style gran model hertz tangential history
-pair_coeff * *
 """
+HEADER = HEADER_BOX + liggghts_run.ice_contact()
 
 SPHERE_X = (-7.5, -2.5, 2.5, 7.5)
 

@@ -34,6 +34,7 @@ sys.path.insert(0, os.path.join(ROOT, "scripts", "pylib"))
 import numpy as np  # noqa: E402
 
 import hull  # noqa: E402
+import liggghts_run  # noqa: E402
 
 PY = "/usr/bin/python3"
 MAKE_HULL = os.path.join(ROOT, "scripts", "make_hull")
@@ -143,14 +144,8 @@ region box block -140 20 -30 30 -15 15 units box
 create_box 1 box
 neighbor 0.1 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
 hard_particles yes
-pair_style gran model hertz tangential history
-pair_coeff * *
-fix hull all mesh/surface/stress file {stl} type 1
+{contact}fix hull all mesh/surface/stress file {stl} type 1
 fix wall all wall/gran model hertz tangential history mesh n_meshes 1 meshes hull
 timestep 1e-4
 create_atoms 1 single 5 0 10 units box
@@ -162,7 +157,7 @@ run 1
 
 def check_liggghts(binary, stl, ntri, workdir):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    r = subprocess.run([binary, "-log", "none"], input=LIGGGHTS_INPUT.format(stl=stl), capture_output=True,
+    r = subprocess.run([binary, "-log", "none"], input=LIGGGHTS_INPUT.format(stl=stl, contact=liggghts_run.ice_contact()), capture_output=True,
                        text=True, env=env, cwd=workdir, timeout=300)
     out = r.stdout + r.stderr
     ok = (r.returncode == 0 and "mesh hull containing %d triangle(s) successful" % ntri in out

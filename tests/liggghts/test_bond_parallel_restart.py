@@ -102,13 +102,7 @@ read_restart half.restart
 neighbor 0.1 bin
 neigh_modify delay 0
 hard_particles yes
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 1.0
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-4
+"""+ lr.ice_contact(restitution=1.0) + """timestep 1e-4
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 3e6 shear_strength 3e6
 """ + LOADS + """
 run {half}

@@ -36,6 +36,9 @@ import tempfile
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+import liggghts_run  # noqa: E402
+
 D = 0.75
 GAP = 0.0075
 BOX = (-6.0, 6.0, -4.0, 4.0, 0.0, 3.0)
@@ -51,13 +54,7 @@ read_data {data}
 neighbor 0.3 bin
 neigh_modify delay 0
 hard_particles yes
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+{contact}timestep 1e-5
 fix integr all nve/sphere
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 3e6 shear_strength 3e6 gap {gap}
 compute frag all fragment/atom bonds
@@ -250,7 +247,7 @@ def main():
         c.check(x[a_atoms, 0].min() < 0.0 < x[a_atoms, 0].max(), "bodies: block A spans the rank boundary x = 0")
         c_atoms = body == 2
         c.check(x[c_atoms, 0].min() < -5.0 and x[c_atoms, 0].max() > 5.0, "bodies: chain C spans the periodic x seam")
-        text = INPUT_HEAD.format(data="bodies.data", gap=GAP)
+        text = INPUT_HEAD.format(data="bodies.data", gap=GAP, contact=liggghts_run.ice_contact())
         text += "dump d all custom 1 bodies_{np}.dump id x y z c_frag f_bonds\ndump_modify d sort id\n"
         text += "dump v all custom/vtk 1 bodies_{np}_*.vtk id type x y z radius c_frag f_bonds\n"
         text += "run 0\n" + INPUT_REPORT.format(nbins=20)
@@ -283,7 +280,7 @@ def main():
         sizes_b = [int(np.sum(ref_b == l)) for l in sorted(set(ref_b), key=lambda l: xc[ref_b == l, 0].min())]
         c.check(sizes_b == [12, 12, 16, 8], "cut: reference pieces along x are 12, 12, 16, 8 atoms: %s" % sizes_b)
         c.check(xb[col == 5, 0].max() < 0.0 < xb[col == 6, 0].min(), "cut: the middle cut lies on the rank boundary x = 0")
-        text = INPUT_HEAD.format(data="cut.data", gap=GAP)
+        text = INPUT_HEAD.format(data="cut.data", gap=GAP, contact=liggghts_run.ice_contact())
         text += "run 0\n"
         text += "variable nb0 equal f_bonds[1]\nprint \"BONDS0 ${nb0}\"\n"
         for first in (3, 6, 10):

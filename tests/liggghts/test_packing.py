@@ -49,6 +49,9 @@ import tempfile
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+import liggghts_run  # noqa: E402
+
 D = 0.75
 LX = LY = 10.0
 RHO_I, RHO_W = 900.0, 1025.0
@@ -124,16 +127,10 @@ read_data %s
 neighbor 0.2 bin
 neigh_modify delay 0
 hard_particles yes
-fix m1 all property/global youngsModulus peratomtype 1e9
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.15
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+%stimestep 1e-5
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 3e6 shear_strength 3e6 gap %.10g
 run 0
-""" % (data, GAP))
+""" % (data, liggghts_run.ice_contact(), GAP))
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     res = subprocess.run([binary, "-in", inp, "-log", "none"], cwd=work, env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=300)
