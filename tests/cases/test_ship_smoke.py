@@ -38,7 +38,7 @@ def check(name, ok, detail=""):
 
 
 post = os.path.join(case, "DEM", "post")
-header = open(os.path.join(post, "resistance.txt")).read().splitlines()[1]
+header = open(os.path.join(post, "resistance.txt")).readline().strip()
 check("resistance.txt has a header naming its columns", header.startswith("# time stem_x Fx"), header)
 data = np.loadtxt(os.path.join(post, "resistance.txt"), comments="#")
 summary = json.load(open(os.path.join(post, "summary.json")))
