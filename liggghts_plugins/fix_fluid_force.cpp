@@ -189,16 +189,17 @@ void FixFluidForce::setup(int)
   check_gravity();
   if (!hold_checked) check_hold();
   sample_field();
-  evaluate();
-  apply();
+  evaluate_and_apply();
 }
 
 void FixFluidForce::post_force(int)
 {
   const bool update_step = update->ntimestep % update_every == 0;
   if (update_step) sample_field();
-  if (update_step || hold == HOLD_FIELD) evaluate();
-  apply();
+  if (update_step || hold == HOLD_FIELD)
+    evaluate_and_apply();
+  else
+    apply();
 }
 
 // Holding the loads over an update interval Delta = N dt delays the restoring
@@ -254,9 +255,13 @@ void FixFluidForce::sample_field()
     if (mask[i] & groupbit) sample_atom(i);
 }
 
-void FixFluidForce::evaluate()
+// Computes the loads from the held field sample and the present particle state,
+// keeps them (per-atom output, held loads) and adds them to the atoms.
+void FixFluidForce::evaluate_and_apply()
 {
   double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
   double **v = atom->v;
   double **omega = atom->omega;
   double *radius = atom->radius;
@@ -294,10 +299,16 @@ void FixFluidForce::evaluate()
       h[TQ + k] = ff.torque[k];
     }
     h[VSUB] = ff.submerged_volume;
+    const Eigen::Vector3d force = ff.force();
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += force[k];
+      torque[i][k] += ff.torque[k];
+    }
   }
   vector_step = -1;
 }
 
+// Adds the held loads (hold forces, between updates).
 void FixFluidForce::apply()
 {
   double **f = atom->f;

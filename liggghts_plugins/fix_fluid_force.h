@@ -57,7 +57,7 @@ class FixFluidForce : public Fix {
 
   void sample_field();
   void sample_atom(int i);
-  void evaluate();
+  void evaluate_and_apply();
   void apply();
   void check_gravity();
   void check_hold();

@@ -200,7 +200,8 @@ TEST(Drag, RelaxationMatchesQuadraticDragSolution)
   const double m = rho_i * sphereVolume(r);
   const double k = 0.5 * rho_w * cd * phi * kPi * r * r / m;
   const Vector3d v0(1.2, -0.9, 0.0);  // |v0| = 1.5 m/s
-  auto accel = [&](const Vector3d &v) { return dragForce(rho_w, cd, r, phi, -v) / m; };
+  // -> Vector3d: an Eigen expression of the temporary force would dangle
+  auto accel = [&](const Vector3d &v) -> Vector3d { return dragForce(rho_w, cd, r, phi, -v) / m; };
   Vector3d v = v0;
   const double dt = 1e-3;
   double max_err = 0.0;
