@@ -286,7 +286,7 @@ FixBondParallel::~FixBondParallel()
 
 int FixBondParallel::setmask()
 {
-  return PRE_NEIGHBOR | POST_FORCE;
+  return PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE;
 }
 
 void FixBondParallel::init()
@@ -310,10 +310,52 @@ void FixBondParallel::setup(int vflag)
   apply_bonds(0.0);  // loads at the current state; the history advances only in steps
 }
 
+// Atoms migrate right after pre_exchange (and the map is cleared meanwhile): every
+// copy of the history that travels, or stays behind, must be current.
+void FixBondParallel::setup_pre_exchange()
+{
+  update_twins();
+}
+
+void FixBondParallel::pre_exchange()
+{
+  update_twins();
+}
+
 // Atoms have been exchanged, sorted and their ghosts rebuilt: indices changed.
 void FixBondParallel::pre_neighbor()
 {
   bonds_now_valid = false;
+}
+
+// Between runs other commands may move atoms or read the history.
+void FixBondParallel::post_run()
+{
+  update_twins();
+}
+
+// Copies the history of each bond whose atoms are both local from its lower-tag atom,
+// the copy the kernel updates, to its higher-tag atom.
+void FixBondParallel::update_twins()
+{
+  int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i)
+    for (int k = 0; k < static_cast<int>(nbond[i]); ++k)
+      if (partner[i][k] < tag[i]) std::memcpy(history(i, k), current_history(i, k), NSTATE * sizeof(double));
+}
+
+// The up-to-date history of slot k of local atom i: the lower-tag atom's copy when
+// both atoms are local (found through the atom map; while it is cleared during
+// exchange, pre_exchange has already made both copies current).
+const double *FixBondParallel::current_history(int i, int k) const
+{
+  const int tag_j = partner[i][k];
+  if (tag_j > atom->tag[i]) return history(i, k);
+  const int j = atom->map(tag_j);
+  if (j < 0 || j >= atom->nlocal) return history(i, k);
+  const int kj = find_slot(j, atom->tag[i]);
+  return kj >= 0 ? history(j, kj) : history(i, k);
 }
 
 // Bonds every pair of atoms in the group whose surfaces are at most `gap` apart.
@@ -521,8 +563,6 @@ void FixBondParallel::collect_bonds(int &i, int &k, std::vector<BondRef> &out, s
       e.a = i_is_a ? i : j;
       e.b = i_is_a ? j : i;
       e.h = history(i, k);
-      const int kj = both_local ? find_slot(j, tag[i]) : -1;
-      e.twin = kj >= 0 ? history(j, kj) : NULL;
       e.rest_length = rest[i][k * NREST + L0];
       e.kn = rest[i][k * NREST + KN];
       out.push_back(e);
@@ -537,10 +577,10 @@ void FixBondParallel::break_bond(const BondRef &e, int mode)
   int i, k;
   slot_of(e.h, i, k);
   if (i == e.a) (mode == 1 ? broken_tension : broken_shear) += 1.0;
-  if (e.twin) {
-    int j, kj;
-    slot_of(e.twin, j, kj);
-    remove_bond(j, kj);
+  const int j = i == e.a ? e.b : e.a;
+  if (j < atom->nlocal) {
+    const int kj = find_slot(j, atom->tag[i]);
+    if (kj >= 0) remove_bond(j, kj);
   }
   remove_bond(i, k);
 }
@@ -676,9 +716,7 @@ ALWAYS_INLINE int FixBondParallel::evaluate_lanes(const BondRef *e, const Contex
   double *f = c.f, *torque = c.torque;
   for (int l = 0; l < nok; ++l) {
     const std::ptrdiff_t a = e[l].a, b = e[l].b;
-    double *h = e[l].h, *twin = e[l].twin;
-    std::memcpy(h, rec[l], sizeof(rec[l]));
-    if (twin) std::memcpy(twin, rec[l], sizeof(rec[l]));
+    std::memcpy(e[l].h, rec[l], sizeof(rec[l]));
     if (a < nlocal) {
       add3<true>(f + 3 * a, load[l][FB]);  // -f_b
       add3<false>(torque + 3 * a, load[l][TA]);
@@ -703,10 +741,7 @@ ALWAYS_INLINE std::size_t FixBondParallel::evaluate_run(const BondRef *e, std::s
   for (; p + L <= n; p += L) {
     // the history records are spread over the per-atom arrays: fetch them ahead
     if (p + AHEAD + L <= n)
-      for (std::size_t q = p + AHEAD; q < p + AHEAD + L; ++q) {
-        __builtin_prefetch(e[q].h, 1);
-        __builtin_prefetch(e[q].twin ? e[q].twin : e[q].h, 1);
-      }
+      for (std::size_t q = p + AHEAD; q < p + AHEAD + L; ++q) __builtin_prefetch(e[q].h, 1);
     const int done = evaluate_lanes<T, DAMPED>(e + p, c, mode);
     if (done < static_cast<int>(L)) return p + done;
   }
@@ -838,7 +873,7 @@ int FixBondParallel::pack_atom(int i, double *buf) const
   for (int k = 0; k < n; ++k) {
     buf[m++] = partner[i][k];
     for (int q = 0; q < NREST; ++q) buf[m++] = rest[i][k * NREST + q];
-    const double *h = history(i, k);
+    const double *h = current_history(i, k);
     for (int q = 0; q < NSTATE; ++q) buf[m++] = h[q];
   }
   return m;

@@ -24,8 +24,11 @@ class FixBondParallel : public Fix {
   int setmask();
   void init();
   void setup(int);
+  void setup_pre_exchange();
+  void pre_exchange();
   void pre_neighbor();
   void post_force(int);
+  void post_run();
   double compute_vector(int);
   double extend_cut_ghost();
   double memory_usage();
@@ -87,11 +90,12 @@ class FixBondParallel : public Fix {
   // One bond as this rank evaluates it in a step. The list holds the bonds in the
   // order of the sequential loop over local atoms i and their slots k (skipping the
   // higher-tag end of a bond whose atoms are both local), so the loads add up on the
-  // atoms in that order.
+  // atoms in that order. While both atoms are local only the lower-tag atom's copy of
+  // the history is updated; update_twins() brings the other copy up to date before
+  // anything reads it.
   struct BondRef {
     int a, b;          // atom indices (local or ghost), tag[a] < tag[b]
     double *h;         // history copy of the local atom i whose slot this is
-    double *twin;      // the partner's copy when both atoms are local, else NULL
     double rest_length, kn;
   };
   std::vector<BondRef> bonds_now;  // valid until atoms are re-indexed or a bond breaks
@@ -113,6 +117,8 @@ class FixBondParallel : public Fix {
   struct Context;
   template <class T, bool DAMPED> int evaluate_lanes(const BondRef *e, const Context &c, int &mode);
   void slot_of(const double *h, int &i, int &k) const;
+  void update_twins();
+  const double *current_history(int i, int k) const;
   void break_bond(const BondRef &e, int mode);
   double bond_energy() const;
 };

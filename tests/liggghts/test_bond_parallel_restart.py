@@ -2,12 +2,17 @@
 """A bonded plate broken in three-point bending, with bonds failing across the
 boundary between two subdomains:
  - mpirun -np 1 and -np 2 break the same number of bonds and end with the same positions;
- - write_restart / read_restart half way reproduces the uninterrupted run;
+ - write_restart / read_restart half way reproduces the uninterrupted run, also when the
+   restart written by 1 rank is read by 2 (bonds that had both atoms on one rank now
+   cross the subdomain boundary: the copy of their history on the higher-tag atom,
+   which the kernel does not update while both atoms are local, must be current);
  - a time step above the bond stability limit stops with a clear error, and one above
    the safety fraction warns.
 Usage: test_bond_parallel_restart.py LIGGGHTS_ICE_BINARY"""
 import os
+import shutil
 import sys
+import tempfile
 
 import numpy as np
 
@@ -47,12 +52,13 @@ write_dump all custom dump.start id x y z
 BOX = (-1, 17, -1, 4, -20, 2)
 
 
-def final_state(wd):
+def final_state(wd, by_id=False):
     """Final positions and bond counts, ordered by the atoms' initial lattice site
-    (create_atoms numbers atoms differently on 1 and 2 ranks)."""
+    (create_atoms numbers atoms differently on 1 and 2 ranks), or by atom ID (a
+    restarted run keeps the IDs of the run that wrote the restart)."""
     start = lr.read_dump(os.path.join(wd, "dump.start"))[-1][1]
     end = lr.read_dump(os.path.join(wd, "dump.end"))[-1][1]
-    order = np.lexsort(np.round([start["z"], start["y"], start["x"]], 6))
+    order = np.arange(len(end["x"])) if by_id else np.lexsort(np.round([start["z"], start["y"], start["x"]], 6))
     x = np.column_stack([end["x"], end["y"], end["z"]])[order]
     return x, {"f_bonds": end["f_bonds"][order]}
 
@@ -98,6 +104,7 @@ atom_style granular
 atom_modify map array
 newton off
 communicate single vel yes
+processors {procs}
 read_restart half.restart
 neighbor 0.1 bin
 neigh_modify delay 0
@@ -108,18 +115,24 @@ fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_stren
 run {half}
 write_dump all custom dump.end id x y z f_bonds modify format "%d %.15g %.15g %.15g %g"
 print "BROKEN ${{broken}}"
-""".format(half=STEPS - STEPS // 2)
-wd_r, out_r = lr.run(binary, script_b, workdir=wd_r)
+"""
 wd_e, _, broken1 = plate(1, restitution=1.0)
-x1, atoms1 = final_state(wd_e)
-broken_r = float(out_r.split("BROKEN")[-1].split()[0])
-xr, atoms_r = final_state(wd_r)
-diff_r = np.abs(xr - x1).max()
-print("restart: bonds broken %g (uninterrupted %g), largest position difference %.3e m" % (broken_r, broken1, diff_r))
-if broken_r != broken1 or not np.array_equal(atoms_r["f_bonds"], atoms1["f_bonds"]):
-    lr.fail("the restarted run breaks different bonds")
-if diff_r > 1e-9:
-    lr.fail("the restarted run ends %.3e m away from the uninterrupted one (> 1e-9 m)" % diff_r)
+x1, atoms1 = final_state(wd_e, by_id=True)
+for nprocs in (1, 2):
+    wd_b = tempfile.mkdtemp(prefix="ice_test_")
+    shutil.copy(os.path.join(wd_r, "half.restart"), wd_b)
+    _, out_r = lr.run(binary, script_b.format(procs="%d 1 1" % nprocs, half=STEPS - STEPS // 2), nprocs=nprocs,
+                      workdir=wd_b)
+    broken_r = float(out_r.split("BROKEN")[-1].split()[0])
+    xr, atoms_r = final_state(wd_b, by_id=True)
+    diff_r = np.abs(xr - x1).max()
+    print("restart read by %d rank(s): bonds broken %g (uninterrupted %g), largest position difference %.3e m"
+          % (nprocs, broken_r, broken1, diff_r))
+    if broken_r != broken1 or not np.array_equal(atoms_r["f_bonds"], atoms1["f_bonds"]):
+        lr.fail("the run restarted on %d rank(s) breaks different bonds" % nprocs)
+    if diff_r > 1e-9:
+        lr.fail("the run restarted on %d rank(s) ends %.3e m away from the uninterrupted one (> 1e-9 m)"
+                % (nprocs, diff_r))
 
 # time step checks: the plate's limit is about 2.3e-4 s
 _, out = lr.run(binary, lr.preamble(BOX) + SETUP.format(dt=3e-4) + "fix integ all nve/sphere\nrun 10\n",
