@@ -31,4 +31,10 @@ def resistance(length, breadth, draught, stem_angle, waterline_angle, thickness,
             "normal_angle": math.degrees(psi)}
 
 
+def characteristic_length(thickness, youngs_modulus=5.4e9, poisson=0.3, rho_water=1025.0, g=G):
+    """l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4) of a floating ice plate (m): the length
+    over which it deflects under a load (the same E and nu as resistance())."""
+    return (youngs_modulus * thickness**3 / (12.0 * (1.0 - poisson**2) * rho_water * g)) ** 0.25
+
+
 KNOT = 1852.0 / 3600.0

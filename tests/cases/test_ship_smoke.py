@@ -3,9 +3,12 @@
 hull, post-processing) runs on 2 ranks in a copy of the case and breaks ice:
  - no ice force before the stem reaches the ice edge (t < start_gap / speed);
  - after first contact the hull meets a positive mean resistance, and bonds break;
+ - no bond breaks before the stem touches the ice (the sheet is not pre-stressed, and its
+   tethered edges hold it without straining it);
  - the ice pushes the hull aft and up on average (the bow rides onto the ice);
  - the outputs a user looks for exist: resistance.txt with a header, the plot,
-   summary.json, VTK files of ice and hull, restart files.
+   summary.json with the crack sequence, the top views, VTK files of ice and hull,
+   restart files.
 Usage: test_ship_smoke.py REPO_ROOT WORK_DIR"""
 import glob
 import json
@@ -49,10 +52,15 @@ after = t > summary["t_first_contact_s"]
 check("mean ice resistance after contact is positive", -fx[after].mean() > 0, "%.3g N" % -fx[after].mean())
 check("the ice pushes the hull up on average (bow riding onto the ice)", fz[after].mean() > 0, "%.3g N" % fz[after].mean())
 check("bonds break", summary["bonds_broken"] > 10, "%d" % summary["bonds_broken"])
+first_break = summary["crack_sequence"]["t_first_bond_broken_s"]
+check("no bond breaks before the stem touches the ice", first_break is not None
+      and first_break >= summary["t_first_contact_s"], "first at %s s, contact at %.2f s"
+      % (first_break, summary["t_first_contact_s"]))
 check("VTK files of ice and hull", len(glob.glob(os.path.join(post, "ice_*.vtk"))) > 1
       and len(glob.glob(os.path.join(post, "hull_*.vtk"))) > 1)
 check("restart files", len(glob.glob(os.path.join(post, "ship.*.restart"))) > 1)
 check("resistance plot", os.path.getsize(os.path.join(post, "resistance.png")) > 10000)
+check("top views of the ice", os.path.getsize(os.path.join(post, "ice_snapshots.png")) > 10000)
 if fails:
     sys.exit("%d check(s) failed" % len(fails))
 print("all checks passed")
