@@ -35,11 +35,11 @@ create_atoms 1 region sheet
 set group all diameter 0.75 density 900
 """
 if args.packing == "random":
-    # 40 x 33 m: about 10^4 particles; the data file sets diameter and density
+    # 80 x 33 m: about 10^4 particles
     data = os.path.join(tempfile.mkdtemp(prefix="bench_bond_"), "ice.data")
     subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "make_level_ice"), "-o", data, "--packing", "random",
-                    "--layers", "2", "--diameter", "0.75", "--lx", "40", "--ly", "33", "--z-bottom", "0",
-                    "--tile", "20", "--liggghts", args.binary, "--box", "-1", "71", "-1", "37", "-2", "2", "-q"],
+                    "--layers", "2", "--diameter", "0.75", "--lx", "80", "--ly", "33", "--z-bottom", "0",
+                    "--tile", "20", "--liggghts", args.binary, "--box", "-1", "81", "-1", "37", "-2", "2", "-q"],
                    check=True)
     lines = open(data).read().split("Atoms")[1].split("Velocities")[0].strip().splitlines()
     rows = [l.split() for l in lines if len(l.split()) >= 7]
@@ -47,7 +47,7 @@ if args.packing == "random":
         "set group all diameter 0.75 density 900\n"
 else:
     SHEET_ATOMS = HCP
-SHEET = lr.preamble((-1, 71, -1, 37, -2, 2)) + SHEET_ATOMS + """
+SHEET = lr.preamble((-1, 81, -1, 37, -2, 2)) + SHEET_ATOMS + """
 timestep 5e-5
 {bonds}
 fix integ all nve/sphere
