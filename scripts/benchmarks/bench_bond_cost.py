@@ -16,7 +16,9 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
-import liggghts_run as lr
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "level_ice"))
+import geometry  # noqa: E402
+import liggghts_run as lr  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -41,10 +43,8 @@ if args.packing == "random":
                     "--layers", "2", "--diameter", "0.75", "--lx", "80", "--ly", "33", "--z-bottom", "0",
                     "--tile", "20", "--liggghts", args.binary, "--box", "-1", "81", "-1", "37", "-2", "2", "-q"],
                    check=True)
-    lines = open(data).read().split("Atoms")[1].split("Velocities")[0].strip().splitlines()
-    rows = [l.split() for l in lines if len(l.split()) >= 7]
-    SHEET_ATOMS = "".join("create_atoms 1 single %s %s %s units box\n" % tuple(r[4:7]) for r in rows) + \
-        "set group all diameter 0.75 density 900\n"
+    SHEET_ATOMS = "".join("create_atoms 1 single %.12g %.12g %.12g units box\n" % tuple(x)
+                          for x in geometry.read_data(data)["x"]) + "set group all diameter 0.75 density 900\n"
 else:
     SHEET_ATOMS = HCP
 SHEET = lr.preamble((-1, 81, -1, 37, -2, 2)) + SHEET_ATOMS + """
