@@ -14,7 +14,7 @@ docs/cfd.md:
      serial and decomposePar + mpirun -np 2 within SERIAL_PARALLEL_TOL.
 
 Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
-Hull: scripts/make_hull --out hull.stl when it exists, else tests/cfd/hull_fixture.py.
+Hull: scripts/make_hull --out hull.stl.
 """
 import json
 import math
@@ -98,12 +98,7 @@ def main():
 
     try:
         stl = os.path.join(work, "hull.stl")
-        mk = os.path.join(root, "scripts", "make_hull")
-        if os.access(mk, os.X_OK):
-            subprocess.run([mk, "--out", stl], check=True)
-        else:
-            subprocess.run(["/usr/bin/python3", os.path.join(root, "tests", "cfd", "hull_fixture.py"), stl],
-                           check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([os.path.join(root, "scripts", "make_hull"), "--out", stl], check=True)
         mesh = [os.path.join(root, "scripts", "cfd", "mesh_hull")]
         runh = [os.path.join(root, "scripts", "cfd", "run_hull")]
 
