@@ -18,7 +18,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        reconstructFlux
         (
             (
                 mixture.surfaceTensionForce()

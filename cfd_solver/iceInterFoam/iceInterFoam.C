@@ -13,6 +13,8 @@ Description
     - incompressible turbulence models on the two-phase mixture (laminar,
       kEpsilon, kOmegaSST, ...) read from constant/turbulenceProperties
     - fvOptions sources, optional local time stepping (localEuler)
+    - cell velocities from face fluxes by reconstructFlux.H, not
+      fvc::reconstruct (wrong on skewed cells in Debian's build)
 
     Built with wmake against Debian's OpenFOAM v1912 (see cfd_solver/README.md).
 \*---------------------------------------------------------------------------*/
@@ -30,6 +32,7 @@ Description
 #include "fvOptions.H"
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
+#include "reconstructFlux.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -10,14 +10,31 @@ add_test(NAME cfd_damBreakTiny_serial_vs_parallel
 set_tests_properties(cfd_damBreakTiny_serial_vs_parallel PROPERTIES
     TIMEOUT 300 PROCESSORS 2 LABELS "cfd;mpi")
 
+# reconstructCheck: OpenFOAM utility (wmake, like the solver) that reconstructs a uniform
+# field's flux with iceInterFoam's reconstructFlux and with fvc::reconstruct.
+set(_reconstruct_check "${CMAKE_CURRENT_SOURCE_DIR}/reconstructCheck")
+set(_reconstruct_check_exe "${ICEFOAM_SOURCE_DIR}/build/openfoam/bin/reconstructCheck")
+add_custom_command(
+    OUTPUT "${_reconstruct_check_exe}"
+    COMMAND "${ICEFOAM_SOURCE_DIR}/cfd_solver/wmake_solver.sh"
+            "${_reconstruct_check}" "${CMAKE_CURRENT_BINARY_DIR}/reconstructCheck" "${_reconstruct_check_exe}"
+    DEPENDS "${_reconstruct_check}/reconstructCheck.C" "${_reconstruct_check}/Make/files"
+            "${_reconstruct_check}/Make/options" "${ICEFOAM_SOURCE_DIR}/cfd_solver/iceInterFoam/reconstructFlux.H"
+            "${ICEFOAM_SOURCE_DIR}/cfd_solver/wmake_solver.sh"
+    COMMENT "wmake reconstructCheck -> ${_reconstruct_check_exe}"
+    VERBATIM)
+add_custom_target(reconstructCheck ALL DEPENDS "${_reconstruct_check_exe}")
+
+add_test(NAME cfd_reconstruct_uniform_flux
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_reconstruct.py"
+                 "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(cfd_reconstruct_uniform_flux PROPERTIES TIMEOUT 120 LABELS "cfd")
+
 # Hull in calm water (scripts/cfd/mesh_hull + cfd_solver/templates/hullCalmWater):
 # mesh_hull error handling, hull at rest (flat surface, hydrostatics), 5 kn resistance
-# vs ITTC-1957, serial vs mpirun -np 2. Coarse mesh (h = 4 m, ~5e3 cells), ~2 min on 2 cores.
+# vs ITTC-1957, serial vs mpirun -np 2. Coarse mesh (h = 4 m, ~5e3 cells), ~20 s on 2 quiet cores.
 add_test(NAME cfd_hullCalmWater
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_hullCalmWater.py"
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
-# Disabled: the spurious waterline currents are removed (at rest |U| ~ 1e-13 m/s) and the
-# resistance checks pass, but serial vs np 2 differ by 8 % (tolerance 1 %; not yet understood,
-# see docs/cfd.md "ctest"); kept disabled rather than loosening the tolerance.
 set_tests_properties(cfd_hullCalmWater PROPERTIES
-    TIMEOUT 600 PROCESSORS 2 LABELS "cfd;mpi" DISABLED TRUE)
+    TIMEOUT 600 PROCESSORS 2 LABELS "cfd;mpi")
