@@ -9,10 +9,10 @@
     product of a tensor field with a temporary vector field that it reuses
     for the result (tensorField & tmp<vectorField>, the last step of
     fvc::reconstruct) overwrites the vector's components while it still reads
-    them (the __restrict__ loop macros assume no aliasing). The x component
-    comes out right, y and z wrong, by an amount that depends on the cell
-    order: serial and decomposed runs, or the same mesh renumbered, then part
-    next to the hull (docs/cfd.md). Here the product is formed into new
+    them (the __restrict__ loop macros assume no aliasing). On skewed cells
+    the y and z components come out wrong, by an amount that depends on the
+    cell order: serial and decomposed runs, or the same mesh renumbered, then
+    part next to the hull (docs/cfd.md). Here the product is formed into new
     storage. tests/cfd/reconstructCheck checks both against a uniform field.
 \*---------------------------------------------------------------------------*/
 
