@@ -9,7 +9,7 @@ exactly (sum_f n_f S_f^T U0 = sum_f n_f phi_f), on any mesh. Checked on
      must not depend on the cell order;
   2. the 2-D damBreakTiny mesh (an empty direction, whose component stays 0).
 Tolerance: 1e-12 relative (round-off of a 3x3 inverse). fvc::reconstruct's error on
-the same meshes is printed: in Debian's v1912 build it is O(1) on skewed cells
+the same meshes is printed: in Debian's v1912 build it was 0.125 on the skewed block
 (cfd_solver/iceInterFoam/reconstructFlux.H).
 
 Usage: test_reconstruct.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR>
@@ -43,50 +43,49 @@ SOLUTION = """FoamFile { version 2.0; format ascii; class dictionary; object fvS
 """
 
 
-def sh(cmd, cwd):
+def sh(cmd, cwd, env):
     full = '. "$ICEFOAM_ROOT/scripts/openfoam_env.sh" && ' + cmd
-    r = subprocess.run(["bash", "-c", full], cwd=cwd, env=ENV, capture_output=True, text=True)
+    r = subprocess.run(["bash", "-c", full], cwd=cwd, env=env, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"'{cmd}' failed in {cwd} (rc {r.returncode}):\n{(r.stdout + r.stderr)[-3000:]}")
     return r.stdout
 
 
-def errors(case):
-    out = sh("reconstructCheck", case)
+def errors(case, env):
+    out = sh("reconstructCheck", case, env)
     own = float(re.search(r"reconstructFlux max relative error (\S+)", out).group(1))
     lib = float(re.search(r"fvc::reconstruct max relative error (\S+)", out).group(1))
     cells = int(re.search(r"cells (\d+)", out).group(1))
     return cells, own, lib
 
 
-def make_case(path, block_mesh_dict):
+def make_case(path, block_mesh_dict, env):
     os.makedirs(os.path.join(path, "system"))
     os.makedirs(os.path.join(path, "constant"))
     for name, text in (("blockMeshDict", block_mesh_dict), ("controlDict", CONTROL),
                        ("fvSchemes", SCHEMES), ("fvSolution", SOLUTION)):
         with open(os.path.join(path, "system", name), "w") as f:
             f.write(text)
-    sh("blockMesh", path)
+    sh("blockMesh", path, env)
 
 
 def main():
     src = os.path.abspath(sys.argv[1])
-    global ENV
-    ENV = dict(os.environ, ICEFOAM_ROOT=src)
+    env = dict(os.environ, ICEFOAM_ROOT=src)
     tmp = tempfile.mkdtemp(prefix="reconstruct_")
     failures = []
     try:
         skewed = os.path.join(tmp, "skewed")
-        make_case(skewed, SKEWED_BLOCK)
-        results = [("skewed 3-D block", *errors(skewed))]
-        sh("renumberMesh -overwrite", skewed)
-        results.append(("skewed 3-D block, renumbered", *errors(skewed)))
+        make_case(skewed, SKEWED_BLOCK, env)
+        results = [("skewed 3-D block", *errors(skewed, env))]
+        sh("renumberMesh -overwrite", skewed, env)
+        results.append(("skewed 3-D block, renumbered", *errors(skewed, env)))
 
         flat = os.path.join(tmp, "damBreakTiny")
         os.makedirs(flat)
         with open(os.path.join(src, "cfd_solver/cases/damBreakTiny/system/blockMeshDict")) as f:
-            make_case(flat, f.read())
-        results.append(("2-D damBreakTiny (empty z)", *errors(flat)))
+            make_case(flat, f.read(), env)
+        results.append(("2-D damBreakTiny (empty z)", *errors(flat, env)))
 
         for name, cells, own, lib in results:
             print(f"{name}: {cells} cells, reconstructFlux {own:.2e}, fvc::reconstruct {lib:.2e} (relative, max)")

@@ -7,8 +7,8 @@ Description
     case's mesh with iceInterFoam's reconstructFlux and with fvc::reconstruct,
     and prints the largest relative error |U_P - U0| / |U0| of each. Exact
     arithmetic gives U0 in every cell (sum_f n_f S_f^T U0 = sum_f n_f phi_f),
-    so both should be at round-off; fvc::reconstruct is not in Debian's v1912
-    build (cfd_solver/iceInterFoam/reconstructFlux.H). Used by
+    so both should be at round-off; in Debian's v1912 build fvc::reconstruct
+    is not (cfd_solver/iceInterFoam/reconstructFlux.H). Used by
     tests/cfd/test_reconstruct.py.
 \*---------------------------------------------------------------------------*/
 
