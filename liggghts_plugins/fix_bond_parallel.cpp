@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -56,6 +57,15 @@ const double PI = 3.14159265358979323846;
 
 // offsets in a bond's history record (FixBondParallel::FN ... NHIST, less FN)
 enum { H_FN = 0, H_FS = 1, H_MT = 4, H_MB = 5 };
+
+// splitmix64 (Steele, Lea & Flood 2014): a 64-bit mixing function
+inline uint64_t splitmix64(uint64_t z)
+{
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
 
 #define ALWAYS_INLINE inline __attribute__((always_inline))
 #pragma GCC diagnostic ignored "-Wpsabi"  // v4d values pass only between inlined functions
@@ -209,7 +219,8 @@ template <class T> ALWAYS_INLINE V3<T> rotate_into_plane(const V3<T> &v_old, con
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   youngs_modulus(-1.0), stiffness_ratio(-1.0), radius_factor(1.0),
-  tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), gap_tolerance(0.0),
+  tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), weibull_modulus(0.0), strength_seed(1),
+  gap_tolerance(0.0),
   dt_safety(0.5), create_step(-1), max_bonds(16), bonds_created(false),
   max_rest_length(0.0), nbond(NULL), partner(NULL), rest(NULL), state(NULL), state_nmax(0),
   broken_tension(0.0), broken_shear(0.0), bonds_now_valid(false)
@@ -235,6 +246,8 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else if (!strcmp(key, "tensile_strength")) tensile_strength = force->numeric(FLERR, val);
     else if (!strcmp(key, "shear_strength")) shear_strength = force->numeric(FLERR, val);
     else if (!strcmp(key, "damping")) damping = force->numeric(FLERR, val);
+    else if (!strcmp(key, "weibull_modulus")) weibull_modulus = force->numeric(FLERR, val);
+    else if (!strcmp(key, "seed")) strength_seed = force->inumeric(FLERR, val);
     else if (!strcmp(key, "gap")) gap_tolerance = force->numeric(FLERR, val);
     else if (!strcmp(key, "dt_safety")) dt_safety = force->numeric(FLERR, val);
     else if (!strcmp(key, "create_at")) create_step = force->inumeric(FLERR, val);
@@ -242,7 +255,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else {
       std::string msg = std::string("Fix bond/parallel: unknown keyword '") + key +
         "'; valid: youngs_modulus stiffness_ratio radius_factor tensile_strength shear_strength "
-        "damping gap dt_safety create_at max_bonds";
+        "damping weibull_modulus seed gap dt_safety create_at max_bonds";
       error->all(FLERR, msg.c_str());
     }
   }
@@ -252,6 +265,9 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   if (shear_strength <= 0.0) error->all(FLERR, "Fix bond/parallel: shear_strength must be given and > 0");
   if (radius_factor <= 0.0 || radius_factor > 1.0) error->all(FLERR, "Fix bond/parallel: radius_factor must be in (0, 1]");
   if (damping < 0.0 || damping > 1.0) error->all(FLERR, "Fix bond/parallel: damping must be in [0, 1]");
+  if (weibull_modulus < 0.0 || (weibull_modulus > 0.0 && weibull_modulus < 1.0))
+    error->all(FLERR, "Fix bond/parallel: weibull_modulus must be 0 (uniform strengths) or >= 1");
+  if (strength_seed <= 0) error->all(FLERR, "Fix bond/parallel: seed must be a positive integer");
   if (gap_tolerance < 0.0) error->all(FLERR, "Fix bond/parallel: gap must be >= 0");
   if (dt_safety <= 0.0 || dt_safety > 1.0) error->all(FLERR, "Fix bond/parallel: dt_safety must be in (0, 1]");
   if (max_bonds < 1) error->all(FLERR, "Fix bond/parallel: max_bonds must be >= 1");
@@ -412,6 +428,7 @@ void FixBondParallel::create_bonds()
             partner[i][k] = tag[j];
             rest[i][k * NREST + L0] = r;
             rest[i][k * NREST + KN] = youngs_modulus / r;
+            rest[i][k * NREST + SF] = strength_factor(tag[a], tag[b]);
             double *h = history(i, k);
             for (int m = 0; m < NSTATE; ++m) h[m] = 0.0;
             nbond[i] = k + 1;
@@ -431,16 +448,47 @@ void FixBondParallel::create_bonds()
   bonds_created = true;
   bonds_now_valid = false;
 
-  double count = 0.0;
-  for (int i = 0; i < nlocal; ++i) count += nbond[i];
-  double count_all;
-  MPI_Allreduce(&count, &count_all, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    char msg[256];
-    snprintf(msg, sizeof(msg), "Fix bond/parallel: created %.0f bonds (%.3f per atom) at step " BIGINT_FORMAT,
-             0.5 * count_all, atom->natoms > 0 ? count_all / atom->natoms : 0.0, update->ntimestep);
-    error->message(FLERR, msg);
+  // bond count, and the strength factors' sum, sum of squares and minimum, each bond
+  // once (from its lower-tag atom)
+  double sums[3] = {0.0, 0.0, 0.0}, sums_all[3], low = 1.0, low_all;
+  for (int i = 0; i < nlocal; ++i) {
+    sums[0] += nbond[i];
+    for (int k = 0; k < static_cast<int>(nbond[i]); ++k) {
+      if (partner[i][k] < tag[i]) continue;
+      const double w = rest[i][k * NREST + SF];
+      sums[1] += w;
+      sums[2] += w * w;
+      low = std::min(low, w);
+    }
   }
+  MPI_Allreduce(sums, sums_all, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&low, &low_all, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (comm->me == 0) {
+    const double n = 0.5 * sums_all[0];
+    char msg[512];
+    snprintf(msg, sizeof(msg), "Fix bond/parallel: created %.0f bonds (%.3f per atom) at step " BIGINT_FORMAT,
+             n, atom->natoms > 0 ? sums_all[0] / atom->natoms : 0.0, update->ntimestep);
+    error->message(FLERR, msg);
+    if (weibull_modulus > 0.0 && n > 0.0) {
+      const double mean = sums_all[1] / n, var = std::max(0.0, sums_all[2] / n - mean * mean);
+      snprintf(msg, sizeof(msg), "Fix bond/parallel: strength factors (Weibull modulus %g, seed %d): mean %.4f, "
+               "coefficient of variation %.4f, minimum %.4f", weibull_modulus, strength_seed, mean,
+               std::sqrt(var) / mean, low_all);
+      error->message(FLERR, msg);
+    }
+  }
+}
+
+// Strength factor of the bond between the atoms tagged tag_a < tag_b: 1, or with
+// weibull_modulus m a Weibull variate of mean 1, w = (-ln(1 - u))^(1/m) / Gamma(1 + 1/m),
+// u uniform in (0, 1) from a hash (splitmix64) of the seed and the two tags, so that it
+// does not depend on the ranks, the order of creation or a restart.
+double FixBondParallel::strength_factor(int tag_a, int tag_b) const
+{
+  if (weibull_modulus == 0.0) return 1.0;
+  const uint64_t z = splitmix64(splitmix64(splitmix64(strength_seed) ^ tag_a) ^ tag_b);
+  const double u = (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);  // (0, 1)
+  return std::pow(-std::log1p(-u), 1.0 / weibull_modulus) / std::tgamma(1.0 + 1.0 / weibull_modulus);
 }
 
 // Explicit integration of a particle on its bonds is stable for dt < 2/omega;
@@ -565,6 +613,7 @@ void FixBondParallel::collect_bonds(int &i, int &k, std::vector<BondRef> &out, s
       e.h = history(i, k);
       e.rest_length = rest[i][k * NREST + L0];
       e.kn = rest[i][k * NREST + KN];
+      e.strength = rest[i][k * NREST + SF];
       out.push_back(e);
     }
   }
@@ -606,7 +655,7 @@ struct FixBondParallel::Context {
 // of a and b is local, bond by bond. Returns L, or the lane of the first bond that
 // breaks (mode 1 on tensile rupture, 2 on shear rupture); the bonds after it are
 // left untouched.
-template <class T, bool DAMPED>
+template <class T, bool DAMPED, bool SPREAD>
 ALWAYS_INLINE int FixBondParallel::evaluate_lanes(const BondRef *e, const Context &c, int &mode)
 {
   // The terms are formed in an order that keeps few of them alive at a time; each
@@ -658,12 +707,14 @@ ALWAYS_INLINE int FixBondParallel::evaluate_lanes(const BondRef *e, const Contex
   V3<T> f_b = Fs - Fn * n;  // force on b; a gets -f_b
   transpose4(Fn, Fs.x, Fs.y, Fs.z, rec[0] + H_FN, NSTATE);
 
-  // Rupture, sigma = F_n/A + |M_b| R/I > sigma_t or tau = |F_s|/A + |M_t| R/J > tau_s,
+  // Rupture, sigma = F_n/A + |M_b| R/I > w sigma_t or tau = |F_s|/A + |M_t| R/J > w tau_s
+  // (w: the bond's strength factor),
   // multiplied through by A R (I = A R^2/4, J = A R^2/2) to need no root or division:
-  // 4 |M_b| > (sigma_t A - F_n) R  or  |F_s| R > tau_s A R - 2 |M_t|.
+  // 4 |M_b| > (w sigma_t A - F_n) R  or  |F_s| R > w tau_s A R - 2 |M_t|.
   const auto finite = is_finite(Fn + Fs2 + Mb2 + Mt);
-  const T tension_margin = (c.tensile_strength * A - Fn) * R;
-  const T shear_margin = c.shear_strength * A * R - 2.0 * vabs(Mt);
+  const T strength = Lanes<T>::gather([&](int l) { return SPREAD ? e[l].strength : 1.0; });
+  const T tension_margin = (c.tensile_strength * strength * A - Fn) * R;
+  const T shear_margin = c.shear_strength * strength * A * R - 2.0 * vabs(Mt);
   const auto broken = mor(mor(tension_margin < 0.0, 16.0 * Mb2 > tension_margin * tension_margin),
                           mor(shear_margin < 0.0, Fs2 * R * R > shear_margin * shear_margin));
 
@@ -731,7 +782,7 @@ ALWAYS_INLINE int FixBondParallel::evaluate_lanes(const BondRef *e, const Contex
 
 // Evaluates bonds e[0..n) in order, L = lanes of T at a time; returns the index of
 // the first bond that breaks (its loads not applied; mode 1: tension, 2: shear), or n.
-template <class T, bool DAMPED>
+template <class T, bool DAMPED, bool SPREAD>
 ALWAYS_INLINE std::size_t FixBondParallel::evaluate_run(const BondRef *e, std::size_t n, double dt, int &mode)
 {
   const Context c = {atom->x[0], atom->v[0], atom->omega[0], atom->radius, atom->rmass, atom->f[0], atom->torque[0],
@@ -742,12 +793,22 @@ ALWAYS_INLINE std::size_t FixBondParallel::evaluate_run(const BondRef *e, std::s
     // the history records are spread over the per-atom arrays: fetch them ahead
     if (p + AHEAD + L <= n)
       for (std::size_t q = p + AHEAD; q < p + AHEAD + L; ++q) __builtin_prefetch(e[q].h, 1);
-    const int done = evaluate_lanes<T, DAMPED>(e + p, c, mode);
+    const int done = evaluate_lanes<T, DAMPED, SPREAD>(e + p, c, mode);
     if (done < static_cast<int>(L)) return p + done;
   }
   for (; p < n; ++p)
-    if (evaluate_lanes<double, DAMPED>(e + p, c, mode) == 0) return p;
+    if (evaluate_lanes<double, DAMPED, SPREAD>(e + p, c, mode) == 0) return p;
   return n;
+}
+
+// The kernel compiled for this fix's options: bond damping, spread of strengths.
+template <class T>
+ALWAYS_INLINE std::size_t FixBondParallel::evaluate_variant(const BondRef *e, std::size_t n, double dt, int &mode)
+{
+  const bool spread = weibull_modulus > 0.0;
+  if (damping > 0.0)
+    return spread ? evaluate_run<T, true, true>(e, n, dt, mode) : evaluate_run<T, true, false>(e, n, dt, mode);
+  return spread ? evaluate_run<T, false, true>(e, n, dt, mode) : evaluate_run<T, false, false>(e, n, dt, mode);
 }
 
 #ifdef __x86_64__
@@ -756,19 +817,19 @@ ALWAYS_INLINE std::size_t FixBondParallel::evaluate_run(const BondRef *e, std::s
 __attribute__((target("avx2"))) std::size_t FixBondParallel::evaluate_run_avx2(const BondRef *e, std::size_t n,
                                                                                double dt, int &mode)
 {
-  return damping > 0.0 ? evaluate_run<v4d, true>(e, n, dt, mode) : evaluate_run<v4d, false>(e, n, dt, mode);
+  return evaluate_variant<v4d>(e, n, dt, mode);
 }
 #else
 std::size_t FixBondParallel::evaluate_run_avx2(const BondRef *e, std::size_t n, double dt, int &mode)
 {
-  return damping > 0.0 ? evaluate_run<v4d, true>(e, n, dt, mode) : evaluate_run<v4d, false>(e, n, dt, mode);
+  return evaluate_variant<v4d>(e, n, dt, mode);
 }
 #endif
 
 std::size_t FixBondParallel::evaluate_bonds(const BondRef *e, std::size_t n, double dt, int &mode)
 {
   if (use_avx2) return evaluate_run_avx2(e, n, dt, mode);
-  return damping > 0.0 ? evaluate_run<v2d, true>(e, n, dt, mode) : evaluate_run<v2d, false>(e, n, dt, mode);
+  return evaluate_variant<v2d>(e, n, dt, mode);
 }
 
 // Elastic energy stored in the bonds this rank counts (those whose lower-tag atom is local).
@@ -864,7 +925,7 @@ void FixBondParallel::copy_arrays(int i, int j, int)
 }
 
 // Layout shared by exchange and restart: nbond, then per bond the partner tag and the
-// NHIST values L0, KN, FN, FS, MT, MB (as in the original single-record layout).
+// NHIST values L0, KN, SF, FN, FS, MT, MB.
 int FixBondParallel::pack_atom(int i, double *buf) const
 {
   const int n = static_cast<int>(nbond[i]);
@@ -936,7 +997,8 @@ void FixBondParallel::write_restart(FILE *fp)
   double local[2] = {broken_tension, broken_shear}, all[2];
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    const double state[4] = {bonds_created ? 1.0 : 0.0, max_rest_length, all[0], all[1]};
+    // state[0]: 0 before the bonds form, else the length of the per-bond record
+    const double state[4] = {bonds_created ? double(NHIST) : 0.0, max_rest_length, all[0], all[1]};
     int size = sizeof(state);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(state, sizeof(state), 1, fp);
@@ -946,6 +1008,12 @@ void FixBondParallel::write_restart(FILE *fp)
 void FixBondParallel::restart(char *buf)
 {
   const double *state = reinterpret_cast<const double *>(buf);
+  if (state[0] > 0.5 && state[0] != NHIST) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix bond/parallel: the restart file holds %g values per bond, this version %d "
+             "(written before the strength factor was added?); start again from the data file", state[0], int(NHIST));
+    error->all(FLERR, msg);
+  }
   bonds_created = state[0] > 0.5;
   max_rest_length = state[1];
   broken_tension = comm->me == 0 ? state[2] : 0.0;  // totals live on rank 0

@@ -49,11 +49,12 @@ class FixBondParallel : public Fix {
   int bond_partner(int i, int k) const { return partner[i][k]; }
 
   // per-bond data, in the order of the exchange and restart records (which lead with
-  // the partner tag): rest length, normal stiffness per area E/L0, then the history:
-  // normal force, shear force (3), twisting moment, bending moment (3); forces and
-  // moments act on the higher-tag atom
-  enum { L0 = 0, KN = 1, FN = 2, FS = 3, MT = 6, MB = 7, NHIST = 10 };
-  // in memory the two constants (rest) and the history from FN on (one 64-byte
+  // the partner tag): rest length, normal stiffness per area E/L0, strength factor
+  // (the bond's tensile and shear strengths over the fix's; 1 unless weibull_modulus),
+  // then the history: normal force, shear force (3), twisting moment, bending moment
+  // (3); forces and moments act on the higher-tag atom
+  enum { L0 = 0, KN = 1, SF = 2, FN = 3, FS = 4, MT = 7, MB = 8, NHIST = 11 };
+  // in memory the three constants (rest) and the history from FN on (one 64-byte
   // aligned record of NSTATE values per bond) are kept apart
   enum { NREST = FN, NSTATE = NHIST - FN };
 
@@ -65,6 +66,8 @@ class FixBondParallel : public Fix {
   double tensile_strength;   // sigma_t
   double shear_strength;     // tau_s
   double damping;            // fraction of critical damping of each bond mode
+  double weibull_modulus;    // m of the bonds' strength factors (0: all bonds at the fix's strengths)
+  int strength_seed;         // seed of the strength factors (a function of the seed and the two tags)
   double gap_tolerance;      // bond when |x_b - x_a| <= r_a + r_b + gap
   double dt_safety;          // warn above dt_safety * dt_bond
   bigint create_step;        // timestep at which bonds form (-1: first setup)
@@ -74,7 +77,7 @@ class FixBondParallel : public Fix {
   double max_rest_length;
   double *nbond;             // intact bonds per atom (double: dumpable)
   int **partner;             // partner atom tags
-  double **rest;             // max_bonds * NREST values per atom: L0, KN
+  double **rest;             // max_bonds * NREST values per atom: L0, KN, SF
   double *state;             // NSTATE values per slot, max_bonds slots per atom, 64-byte aligned
   int state_nmax;            // atoms that state has room for
 
@@ -96,7 +99,7 @@ class FixBondParallel : public Fix {
   struct BondRef {
     int a, b;          // atom indices (local or ghost), tag[a] < tag[b]
     double *h;         // history copy of the local atom i whose slot this is
-    double rest_length, kn;
+    double rest_length, kn, strength;
   };
   std::vector<BondRef> bonds_now;  // valid until atoms are re-indexed or a bond breaks
   std::vector<BondRef> chunk;      // the rest of a step in which a bond broke
@@ -106,16 +109,18 @@ class FixBondParallel : public Fix {
   void create_bonds();
   void check_timestep();
   int find_slot(int i, int tag_partner) const;
+  double strength_factor(int tag_a, int tag_b) const;
   void remove_bond(int i, int k);
   int pack_atom(int i, double *buf) const;
   int unpack_atom(int i, const double *buf);
   void apply_bonds(double dt);
   void collect_bonds(int &i, int &k, std::vector<BondRef> &out, std::size_t max);
   std::size_t evaluate_bonds(const BondRef *e, std::size_t n, double dt, int &mode);
-  template <class T, bool DAMPED> std::size_t evaluate_run(const BondRef *e, std::size_t n, double dt, int &mode);
+  template <class T> std::size_t evaluate_variant(const BondRef *e, std::size_t n, double dt, int &mode);
+  template <class T, bool DAMPED, bool SPREAD> std::size_t evaluate_run(const BondRef *e, std::size_t n, double dt, int &mode);
   std::size_t evaluate_run_avx2(const BondRef *e, std::size_t n, double dt, int &mode);
   struct Context;
-  template <class T, bool DAMPED> int evaluate_lanes(const BondRef *e, const Context &c, int &mode);
+  template <class T, bool DAMPED, bool SPREAD> int evaluate_lanes(const BondRef *e, const Context &c, int &mode);
   void slot_of(const double *h, int &i, int &k) const;
   void update_twins();
   const double *current_history(int i, int k) const;
