@@ -9,10 +9,10 @@
    once and both copies are written.
 
    Speed: the bonds a rank evaluates in a step are collected into a compact list
-   (atom indices, both history copies, rest length, stiffness), kept until atoms are
+   (atom indices, both history copies, rest length, stiffness, strength factor), kept until atoms are
    re-indexed (re-neighbouring) or a bond breaks. The history of a bond is one
    64-byte aligned record, one cache line per copy, fetched a few bonds ahead; the
-   two constants per bond are stored apart. The kernel runs on four bonds at a time
+   three constants per bond are stored apart. The kernel runs on four bonds at a time
    (one per lane of an AVX register, where the CPU has AVX2, chosen at run time) or
    two (SSE2, the x86-64 baseline), and on single bonds for the rest. Every lane
    performs the operations of the one-bond form in the same order (there are no
