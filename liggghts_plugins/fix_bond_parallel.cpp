@@ -529,10 +529,15 @@ void FixBondParallel::check_timestep()
              dt_safety * dt_bond);
     error->all(FLERR, msg);
   }
-  if (update->dt > dt_safety * dt_bond && comm->me == 0) {
+  if (comm->me != 0) return;
+  if (update->dt > dt_safety * dt_bond) {
     snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s is above %g x the bond stability limit %g s",
              update->dt, dt_safety, dt_bond);
     error->warning(FLERR, msg);
+  } else {
+    snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s = %.3f x the bond stability limit %g s",
+             update->dt, update->dt / dt_bond, dt_bond);
+    error->message(FLERR, msg);
   }
 }
 

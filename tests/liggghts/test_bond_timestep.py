@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Velocity Verlet on the bonds of fix bond/parallel, up to the time step limit it enforces.
+A free two-layer HCP sheet of 0.75 m spheres (the paper's bond, unbreakable; no gravity,
+no water, no contacts, so nothing dissipates) starts with random velocities of 5 mm/s. Its energy E = kinetic + rotational + bond strain energy
+(f_bonds[5]) is what the integrator must keep: velocity Verlet conserves a nearby
+"shadow" energy, so E only fluctuates, with an amplitude of order (omega dt)^2.
+ - A time step above the limit stops with the error; dt_bond is read from its message.
+ - At fractions f = 0.25, 0.5, 0.75, 0.999 of dt_bond, over the same 0.2 s (about 200
+   periods of the stiffest particle), E does not drift: its mean over the last quarter is
+   within 0.5 % of its mean over the first quarter, and no sample deviates by more than 5 %.
+ - The fluctuation is second order: its amplitude at f = 0.5 over that at f = 0.25 is
+   4 within 25 %.
+--packing random runs the same on the paper's random sheet (a benchmark; docs/ship_in_ice.md).
+Usage: test_bond_timestep.py LIGGGHTS_ICE_BINARY [--packing hcp|random REPO]"""
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+import liggghts_run as lr
+
+binary = sys.argv[1]
+packing = sys.argv[3] if len(sys.argv) > 3 and sys.argv[2] == "--packing" else "hcp"
+FRACTIONS = (0.25, 0.5, 0.75, 0.999)
+DURATION = 0.2
+
+if packing == "hcp":
+    ATOMS = lr.PREAMBLE.format(box="-1 12 -1 10 -2 3", procs="* * *") + """
+lattice hcp 0.75 origin 0 0 0
+region sheet block 0 12 0 6 -0.1 0.6 units lattice
+create_atoms 1 region sheet
+set group all diameter 0.75 density 900
+"""
+else:
+    repo = sys.argv[4]
+    work = lr.tempfile.mkdtemp(prefix="ice_dt_")
+    data = os.path.join(work, "ice.data")
+    subprocess.run([sys.executable, os.path.join(repo, "scripts", "make_level_ice"), "-o", data, "--liggghts",
+                    binary, "--lx", "10", "--ly", "8", "--layers", "2", "--diameter", "0.75", "-q"], check=True)
+    ATOMS = lr.PREAMBLE.split("region box")[0].format(procs="* * *") + "read_data %s\n" % data + \
+        "neighbor 0.1 bin\nneigh_modify delay 0\nhard_particles yes\n"
+
+SCRIPT = ATOMS + """
+pair_style none
+atom_modify sort 0 0
+timestep {dt}
+fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 1e12 shear_strength 1e12 gap 0.0075 dt_safety 1
+fix integ all nve/sphere
+variable vx atom normal(0,0.005,15485863)
+variable vy atom normal(0,0.005,32452843)
+variable vz atom normal(0,0.005,49979687)
+velocity all set v_vx v_vy v_vz
+compute spin all erotate/sphere
+variable energy equal ke+c_spin+f_bonds[5]
+fix log all print {every} "$(time) ${{energy}}" file energy.txt screen no
+run {steps}
+"""
+
+_, out = lr.run(binary, SCRIPT.format(dt=1.0, every=1, steps=1), expect_fail=True)
+found = re.search(r"exceeds the bond stability limit ([0-9.eE+-]+) s", out)
+if not found:
+    lr.fail("a time step of 1 s was not refused with the bond stability message:\n" + out[-1500:])
+dt_bond = float(found.group(1))
+print("ok   dt = 1 s refused; dt_bond = %g s (%s packing)" % (dt_bond, packing))
+
+amplitude = {}
+print("| f = dt / dt_bond | dt (s) | steps | largest deviation of E | last quarter vs first quarter |")
+print("|---|---|---|---|---|")
+for f in FRACTIONS:
+    dt = f * dt_bond
+    steps = int(round(DURATION / dt))
+    wd, _ = lr.run(binary, SCRIPT.format(dt="%.6g" % dt, every=max(1, steps // 2000), steps=steps))
+    t, e = lr.read_table(os.path.join(wd, "energy.txt")).T
+    e0 = e[0]
+    deviation = np.abs(e - e0).max() / e0
+    first, last = e[t <= 0.25 * t[-1]].mean(), e[t >= 0.75 * t[-1]].mean()
+    drift = (last - first) / first
+    amplitude[f] = e.std() / e.mean()
+    print("| %.3f | %.4g | %d | %.3g %% | %+.3g %% |" % (f, dt, steps, 100 * deviation, 100 * drift))
+    if abs(drift) > 0.005 or deviation > 0.05 or not np.isfinite(e).all():
+        lr.fail("f = %.3f: energy drifts by %.3g %% (tol 0.5 %%), largest deviation %.3g %% (tol 5 %%)"
+                % (f, 100 * drift, 100 * deviation))
+lr.check("energy fluctuation ratio f = 0.5 over f = 0.25 (second order: 4)",
+         amplitude[0.5] / amplitude[0.25], 4.0, 0.25)
+lr.finish()
