@@ -886,10 +886,11 @@ double FixBondParallel::compute_vector(int n)
     MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
     return 0.5 * all;
   }
-  const double local[4] = {broken_tension + broken_shear, broken_tension, broken_shear, bond_energy()};
-  double all[4];
-  MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  return all[n - 1];
+  const double local = n == 1 ? broken_tension + broken_shear : n == 2 ? broken_tension
+                     : n == 3 ? broken_shear : bond_energy();
+  double all;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 double FixBondParallel::memory_usage()

@@ -171,6 +171,7 @@ def main():
             res[np_] = pr.resistance(case, WINDOW)
             res[np_]["run"] = json.load(open(os.path.join(case, "runInfo.json")))
             if np_ == 1:
+                shutil.copytree(os.path.join(case, "%g" % END), os.path.join(work, "transient_end"))
                 subprocess.run([os.path.join(root, "scripts", "cfd", "plot_resistance"), "--case", case, "--ittc",
                                 "--window", str(WINDOW), "--out", os.path.join(work, "resistance.png")],
                                check=True, env=env)
@@ -186,6 +187,21 @@ def main():
               f"R_viscous / R_F = {res[1]['mean_v'] / RF:.2f} in {VISCOUS_RATIO}")
         d = abs(Rs - Rp) / abs(Rs)
         check(d < SERIAL_PARALLEL_TOL, f"serial vs np 2: {d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
+
+        # 3. steady mode started from the transient run's end: the fields carried over, the
+        # velocity into the ship frame (U - V); --start-from without --steady refused
+        source = os.path.join(work, "transient_end")
+        r = subprocess.run(runh + ["--case", case, "--start-from", source], capture_output=True, text=True, env=env)
+        check(r.returncode != 0 and "--start-from is for the steady mode" in r.stderr,
+              f"run_hull refuses --start-from without --steady: rc {r.returncode}")
+        subprocess.run(runh + ["--case", case, "--speed-kn", str(SPEED_KN), "--steady", "--iterations", "2",
+                               "--start-from", source], capture_output=True, env=env)
+        U0, Ut = read_internal_field(os.path.join(case, "0", "U")), read_internal_field(os.path.join(source, "U"))
+        a0, at = (read_internal_field(os.path.join(d, "alpha.water")) for d in (os.path.join(case, "0"), source))
+        shift = Ut - np.array([V, 0.0, 0.0])
+        check(np.abs(U0 - shift).max() < 1e-6 * V and np.abs(a0 - at).max() == 0.0,
+              f"steady start from the transient fields: |U0 - (U - V)| max {np.abs(U0 - shift).max():.1e} m/s, "
+              f"alpha equal ({len(a0)} cells)")
     finally:
         if keep:
             print("kept", work)
