@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Velocity Verlet on the bonds of fix bond/parallel, up to the time step limit it enforces.
 A free two-layer HCP sheet of 0.75 m spheres (the paper's bond, unbreakable; no gravity,
-no water, no contacts, so nothing dissipates) starts with random velocities of 5 mm/s. Its energy E = kinetic + rotational + bond strain energy
-(f_bonds[5]) is what the integrator must keep: velocity Verlet conserves a nearby
-"shadow" energy, so E only fluctuates, with an amplitude of order (omega dt)^2.
+no water, no contacts, so nothing dissipates) starts with random velocities of 5 mm/s.
+Its energy E = kinetic + rotational + bond strain energy (f_bonds[5]) is what the
+integrator must keep: velocity Verlet conserves a nearby "shadow" energy, so E only
+fluctuates, with an amplitude of order (omega dt)^2.
  - A time step above the limit stops with the error; dt_bond is read from its message.
  - At fractions f = 0.25, 0.5, 0.75, 0.999 of dt_bond, over the same 0.2 s (about 200
    periods of the stiffest particle), E does not drift: its mean over the last quarter is
@@ -16,6 +17,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
@@ -36,7 +38,7 @@ set group all diameter 0.75 density 900
 """
 else:
     repo = sys.argv[4]
-    work = lr.tempfile.mkdtemp(prefix="ice_dt_")
+    work = tempfile.mkdtemp(prefix="ice_dt_")
     data = os.path.join(work, "ice.data")
     subprocess.run([sys.executable, os.path.join(repo, "scripts", "make_level_ice"), "-o", data, "--liggghts",
                     binary, "--lx", "10", "--ly", "8", "--layers", "2", "--diameter", "0.75", "-q"], check=True)
