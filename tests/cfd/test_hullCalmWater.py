@@ -19,13 +19,15 @@ Hull: scripts/make_hull --out hull.stl.
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+from openfoam_fields import read_internal_field  # noqa: E402
 
 H = 4.0                      # basic cell size [m] (background 32 m)
 REST_T = 10.0                # s, hull at rest
@@ -57,20 +59,6 @@ def sh(cmd, cwd, log, env=None, check=True):
     if check and r.returncode != 0:
         raise RuntimeError(f"'{cmd}' failed (rc {r.returncode}):\n{out[-3000:]}")
     return r.returncode, out
-
-
-def read_internal_field(path):
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"internalField\s+(uniform|nonuniform)\s+", text)
-    rest = text[m.end():]
-    if m.group(1) == "uniform":
-        return np.array([float(v) for v in rest[: rest.index(";")].strip("() \n").split()])
-    m2 = re.match(r"List<(\w+)>\s*(\d+)\s*\(", rest)
-    n = int(m2.group(2))
-    body = rest[m2.end():]
-    body = body[: body.index(")\n;")] if m2.group(1) != "scalar" else body[: body.index(")")]
-    return np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float).reshape(n, -1).squeeze()
 
 
 def write_stl(tris, path):
