@@ -17,7 +17,6 @@ Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
 Hull: scripts/make_hull --out hull.stl.
 """
 import json
-import math
 import os
 import shutil
 import subprocess
@@ -27,6 +26,7 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
+import hull_resistance  # noqa: E402
 from openfoam_fields import read_internal_field  # noqa: E402
 
 H = 4.0                      # basic cell size [m] (background 32 m)
@@ -91,7 +91,6 @@ def main():
         runh = [os.path.join(root, "scripts", "cfd", "run_hull")]
 
         # 0. error handling
-        sys.path.insert(0, os.path.join(root, "scripts", "cfd"))
         tris = []
         with open(stl) as f:
             pts = [tuple(map(float, l.split()[1:4])) for l in f if l.strip().startswith("vertex")]
@@ -147,16 +146,12 @@ def main():
               f"({deep.sum()} cells)")
 
         # 2. moving, serial and parallel
-        sys.path.insert(0, os.path.join(root, "scripts", "cfd"))
-        import importlib.machinery
-        pr = importlib.machinery.SourceFileLoader(
-            "plot_resistance", os.path.join(root, "scripts", "cfd", "plot_resistance")).load_module()
         res = {}
         for np_ in (1, 2):
             subprocess.run(runh + ["--case", case, "--speed-kn", str(SPEED_KN), "--ramp", str(RAMP),
                                    "--end", str(END), "--max-co", "0.5", "--np", str(np_), "--no-reconstruct"],
                            check=True, env=env)
-            res[np_] = pr.resistance(case, WINDOW)
+            res[np_] = hull_resistance.resistance(case, WINDOW)
             res[np_]["run"] = json.load(open(os.path.join(case, "runInfo.json")))
             if np_ == 1:
                 shutil.copytree(os.path.join(case, "%g" % END), os.path.join(work, "transient_end"))
@@ -164,7 +159,7 @@ def main():
                                 "--window", str(WINDOW), "--out", os.path.join(work, "resistance.png")],
                                check=True, env=env)
         V = SPEED_KN * 1852 / 3600
-        RF, CF, Re = pr.ittc(V, info.get("waterline_length", info["hull_length"]), info["wetted_area_full"], RHO)
+        RF, CF, Re = hull_resistance.ittc(V, info.get("waterline_length", info["hull_length"]), info["wetted_area_full"], RHO)
         Rs, Rp = res[1]["mean"], res[2]["mean"]
         print(f"INFO R serial {Rs / 1e3:.2f} kN (pressure {res[1]['mean_p'] / 1e3:.2f}, viscous "
               f"{res[1]['mean_v'] / 1e3:.2f}), parallel {Rp / 1e3:.2f} kN, ITTC-57 R_F {RF / 1e3:.2f} kN "
