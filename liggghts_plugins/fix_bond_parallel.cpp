@@ -9,8 +9,8 @@
    once and both copies are written.
 
    Speed: the bonds a rank evaluates in a step are collected into a compact list
-   (atom indices, both history copies, rest length, stiffness, strength factor), kept until atoms are
-   re-indexed (re-neighbouring) or a bond breaks. The history of a bond is one
+   (atom indices, both history copies, rest length, stiffness, strength factor), kept
+   until atoms are re-indexed (re-neighbouring) or a bond breaks. The history of a bond is one
    64-byte aligned record, one cache line per copy, fetched a few bonds ahead; the
    three constants per bond are stored apart. The kernel runs on four bonds at a time
    (one per lane of an AVX register, where the CPU has AVX2, chosen at run time) or
