@@ -11,7 +11,9 @@ docs/cfd.md:
      pressure in the water away from the free surface is hydrostatic, p = -rho g z;
   2. 5 kn (ramp RAMP s), END s, solid-body moving mesh: resistance R = -2 F_x > 0,
      of the right order against ITTC-1957 friction (R_F = 0.5 rho V^2 S C_F),
-     serial and decomposePar + mpirun -np 2 within SERIAL_PARALLEL_TOL.
+     serial and decomposePar + mpirun -np 2 within SERIAL_PARALLEL_TOL;
+  3. steady mode started from that run's end (--start-from): velocity in the ship frame,
+     alpha equal, and its first iteration's resistance within START_JUMP_TOL of the transient's.
 
 Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
 Hull: scripts/make_hull --out hull.stl.
@@ -49,6 +51,7 @@ P_HYDRO_REL_TOL = 1e-4       # |p - (-rho g z)| / (rho g |z|), water cells with 
 ITTC_RATIO = (1.0, 10.0)     # R / R_F: friction is a lower bound; form + wave + coarse-mesh pressure on top
 VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (Spalding wall function at y+ ~ 1e4..1e5; measured 0.81)
 SERIAL_PARALLEL_TOL = 0.01   # |R_s - R_p| / R_s, means over the last WINDOW s
+START_JUMP_TOL = 0.03       # steady mode's first iteration vs the transient's last R: measured 0.4 %; 6.6 % without the fluxes (h = 2 m: 54 -> 100-145 kN)
 
 
 def sh(cmd, cwd, log, env=None, check=True):
@@ -179,6 +182,12 @@ def main():
               f"run_hull refuses --start-from without --steady: rc {r.returncode}")
         subprocess.run(runh + ["--case", case, "--speed-kn", str(SPEED_KN), "--steady", "--iterations", "2",
                                "--start-from", source], capture_output=True, env=env)
+        # the fluxes carried over too (the transient's phi is relative to the moving mesh, i.e. the
+        # ship frame's): the first steady iteration then continues the transient's force
+        R_end, R_first = res[1]["R"][-1], hull_resistance.resistance(case)["R"][0]
+        check(abs(R_first - R_end) < START_JUMP_TOL * abs(R_end),
+              f"steady start continues the transient: R {R_end / 1e3:.1f} kN at its end, {R_first / 1e3:.1f} kN "
+              f"at the first steady iteration (tol {START_JUMP_TOL * 100:g} %)")
         U0, Ut = read_internal_field(os.path.join(case, "0", "U")), read_internal_field(os.path.join(source, "U"))
         a0, at = (read_internal_field(os.path.join(d, "alpha.water")) for d in (os.path.join(case, "0"), source))
         shift = Ut - np.array([V, 0.0, 0.0])
