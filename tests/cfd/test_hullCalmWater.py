@@ -12,8 +12,10 @@ docs/cfd.md:
   2. 5 kn (ramp RAMP s), END s, solid-body moving mesh: resistance R = -2 F_x > 0,
      of the right order against ITTC-1957 friction (R_F = 0.5 rho V^2 S C_F),
      serial and decomposePar + mpirun -np 2 within SERIAL_PARALLEL_TOL;
-  3. steady mode started from that run's end (--start-from): velocity in the ship frame,
-     alpha equal, and its first iteration's resistance within START_JUMP_TOL of the transient's.
+  3. steady double body (mesh_hull --double-body, simpleFoam in the ship frame): exactly the
+     water cells of the same mesh; converges; Bernoulli p + |U|^2/2 = V^2/2 in the outer flow
+     within BERNOULLI_TOL; R_viscous / R_F in VISCOUS_RATIO; serial and np 2 within
+     SERIAL_PARALLEL_TOL; transient-only options refused.
 
 Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
 Hull: scripts/make_hull --out hull.stl.
@@ -51,7 +53,7 @@ P_HYDRO_REL_TOL = 1e-4       # |p - (-rho g z)| / (rho g |z|), water cells with 
 ITTC_RATIO = (1.0, 10.0)     # R / R_F: friction is a lower bound; form + wave + coarse-mesh pressure on top
 VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (Spalding wall function at y+ ~ 1e4..1e5; measured 0.81)
 SERIAL_PARALLEL_TOL = 0.01   # |R_s - R_p| / R_s, means over the last WINDOW s
-START_JUMP_TOL = 0.03       # steady mode's first iteration vs the transient's last R: measured 0.4 %; 6.6 % without the fluxes (h = 2 m: 54 -> 100-145 kN)
+BERNOULLI_TOL = 0.01        # |p + |U|^2/2 - V^2/2| / (V^2/2), double body, ahead of the bow and beside the hull (measured 0.2 %)
 
 
 def sh(cmd, cwd, log, env=None, check=True):
@@ -157,7 +159,6 @@ def main():
             res[np_] = hull_resistance.resistance(case, WINDOW)
             res[np_]["run"] = json.load(open(os.path.join(case, "runInfo.json")))
             if np_ == 1:
-                shutil.copytree(os.path.join(case, "%g" % END), os.path.join(work, "transient_end"))
                 subprocess.run([os.path.join(root, "scripts", "cfd", "plot_resistance"), "--case", case, "--ittc",
                                 "--window", str(WINDOW), "--out", os.path.join(work, "resistance.png")],
                                check=True, env=env)
@@ -174,26 +175,42 @@ def main():
         d = abs(Rs - Rp) / abs(Rs)
         check(d < SERIAL_PARALLEL_TOL, f"serial vs np 2: {d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
 
-        # 3. steady mode started from the transient run's end: the fields carried over, the
-        # velocity into the ship frame (U - V); --start-from without --steady refused
-        source = os.path.join(work, "transient_end")
-        r = subprocess.run(runh + ["--case", case, "--start-from", source], capture_output=True, text=True, env=env)
-        check(r.returncode != 0 and "--start-from is for the steady mode" in r.stderr,
-              f"run_hull refuses --start-from without --steady: rc {r.returncode}")
-        subprocess.run(runh + ["--case", case, "--speed-kn", str(SPEED_KN), "--steady", "--iterations", "2",
-                               "--start-from", source], capture_output=True, env=env)
-        # the fluxes carried over too (the transient's phi is relative to the moving mesh, i.e. the
-        # ship frame's): the first steady iteration then continues the transient's force
-        R_end, R_first = res[1]["R"][-1], hull_resistance.resistance(case)["R"][0]
-        check(abs(R_first - R_end) < START_JUMP_TOL * abs(R_end),
-              f"steady start continues the transient: R {R_end / 1e3:.1f} kN at its end, {R_first / 1e3:.1f} kN "
-              f"at the first steady iteration (tol {START_JUMP_TOL * 100:g} %)")
-        U0, Ut = read_internal_field(os.path.join(case, "0", "U")), read_internal_field(os.path.join(source, "U"))
-        a0, at = (read_internal_field(os.path.join(d, "alpha.water")) for d in (os.path.join(case, "0"), source))
-        shift = Ut - np.array([V, 0.0, 0.0])
-        check(np.abs(U0 - shift).max() < 1e-6 * V and np.abs(a0 - at).max() == 0.0,
-              f"steady start from the transient fields: |U0 - (U - V)| max {np.abs(U0 - shift).max():.1e} m/s, "
-              f"alpha equal ({len(a0)} cells)")
+        # 3. steady double body on the same mesh's water cells
+        dbcase = os.path.join(work, "h4db")
+        subprocess.run(mesh + ["--stl", stl, "--cell-size", str(H), "--case", dbcase, "--double-body"],
+                       check=True, env=env)
+        dbinfo = json.load(open(os.path.join(dbcase, "meshInfo.json")))
+        n_water = int((C[:, 2] < 0).sum())
+        check(dbinfo["cells"] == n_water and dbinfo["checkMesh_ok"] and dbinfo["waterplane_faces"] > 0,
+              f"double body: {dbinfo['cells']} cells = the {n_water} water cells of the VOF mesh, "
+              f"{dbinfo['waterplane_faces']} waterplane faces, checkMesh OK")
+        r = subprocess.run(runh + ["--case", dbcase, "--ramp", "10"], capture_output=True, text=True, env=env)
+        check(r.returncode != 0 and "are for the transient" in r.stderr,
+              f"run_hull refuses --ramp on the double-body case: rc {r.returncode}")
+        steady = {}
+        for np_ in (1, 2):
+            r = subprocess.run(runh + ["--case", dbcase, "--speed-kn", str(SPEED_KN), "--np", str(np_)],
+                               capture_output=True, text=True, env=env)
+            print(r.stdout.strip())
+            steady[np_] = json.load(open(os.path.join(dbcase, "runInfo.json")))
+            check(r.returncode == 0, f"double body np {np_} converges: stopped by {steady[np_]['stopped_by']} "
+                  f"after {steady[np_]['steps']} iterations, {steady[np_]['solver_wall_s']:.1f} s")
+        Rs, Rp = steady[1]["R"], steady[2]["R"]
+        d = abs(Rs - Rp) / abs(Rs)
+        check(d < SERIAL_PARALLEL_TOL, f"double body serial vs np 2: {Rs / 1e3:.2f} / {Rp / 1e3:.2f} kN, "
+              f"{d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
+        check(VISCOUS_RATIO[0] < steady[2]["R_viscous"] / RF < VISCOUS_RATIO[1],
+              f"double body R_viscous / R_F = {steady[2]['R_viscous'] / RF:.2f} in {VISCOUS_RATIO}")
+        # Bernoulli in the outer (irrotational) flow: ahead of the bow and beside the hull
+        sh("postProcess -func writeCellCentres -time 0", dbcase, "log.C", env)
+        Cd = read_internal_field(os.path.join(dbcase, "0", "C"))
+        last = max((d for d in os.listdir(dbcase) if d.isdigit() and int(d) > 0), key=int)
+        Ud, pd = (read_internal_field(os.path.join(dbcase, last, f)) for f in ("U", "p"))
+        q = 0.5 * V ** 2
+        outer = (Cd[:, 0] > hi[0] + 5) | ((Cd[:, 1] > hi[1] + 20) & (Cd[:, 0] > lo[0]) & (Cd[:, 0] < hi[0]))
+        dev = np.abs(pd[outer] + 0.5 * np.sum(Ud[outer] ** 2, axis=1) - q) / q
+        check(dev.max() < BERNOULLI_TOL, f"double body: Bernoulli p + |U|^2/2 = V^2/2 within {dev.max():.2e} "
+              f"< {BERNOULLI_TOL:g} of V^2/2 ({outer.sum()} outer cells)")
     finally:
         if keep:
             print("kept", work)
