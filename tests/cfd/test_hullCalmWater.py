@@ -3,8 +3,9 @@
 
 Coarse mesh (h = 4 m, about 5e3 cells, half domain); bounds and measured values in
 docs/cfd.md:
-  0. mesh_hull refuses an open STL, a hull that does not cross the waterline and a
-     domain that does not fit the hull (exit 2, message);
+  0. mesh_hull refuses an open STL, a hull that does not cross the waterline, a
+     domain that does not fit the hull and a double body without the pinned waterline
+     (exit 2, message);
   1. hull at rest (static mesh), REST_T s: the flat free surface stays flat
      (water volume conserved, interface cells stay within one cell of z = 0),
      spurious water velocity below bounds near and far from the hull, and the
@@ -105,7 +106,9 @@ def main():
         for name, args, expect in (
                 ("open STL", ["--stl", os.path.join(work, "open.stl")], "not closed"),
                 ("hull below the waterline", ["--stl", os.path.join(work, "sunk.stl")], "waterline"),
-                ("domain too short ahead", ["--stl", stl, "--upstream", "0.05"], "does not fit")):
+                ("domain too short ahead", ["--stl", stl, "--upstream", "0.05"], "does not fit"),
+                ("a double body without the pinned waterline", ["--stl", stl, "--double-body", "--no-pin"],
+                 "needs the pinned waterline")):
             r = subprocess.run(mesh + args + ["--cell-size", str(H), "--case", os.path.join(work, "bad"),
                                               "--check-only"], capture_output=True, text=True)
             check(r.returncode == 2 and expect in r.stderr, f"mesh_hull rejects {name}: rc {r.returncode}, "
