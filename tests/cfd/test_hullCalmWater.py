@@ -54,7 +54,7 @@ P_HYDRO_REL_TOL = 1e-4       # |p - (-rho g z)| / (rho g |z|), water cells with 
 ITTC_RATIO = (1.0, 10.0)     # R / R_F: friction is a lower bound; form + wave + coarse-mesh pressure on top
 VISCOUS_RATIO = (0.5, 2.0)   # R_viscous / R_F (Spalding wall function at y+ ~ 1e4..1e5; measured 0.81)
 SERIAL_PARALLEL_TOL = 0.01   # |R_s - R_p| / R_s, means over the last WINDOW s
-BERNOULLI_TOL = 0.01        # |p + |U|^2/2 - V^2/2| / (V^2/2), double body, ahead of the bow and beside the hull (measured 0.2 %)
+BERNOULLI_TOL = 0.01        # |p + |U|^2/2 - V^2/2| / (V^2/2), double body, ahead of the bow and beside the hull (measured 0.25 %)
 
 
 def sh(cmd, cwd, log, env=None, check=True):
