@@ -572,7 +572,10 @@ def measure_main_dimensions(tris):
 def measure_stem_angle(tris, half_window=1.0, n=9):
     """Stem angle: the forward-most point x_f(z) of horizontal sections at n levels in
     [-half_window, half_window] around the waterline; a least-squares line x_f(z) gives dx/dz and
-    phi = atan(dz/dx) (angle between the stem line and the waterline plane)."""
+    phi = atan(dz/dx) (angle between the stem line and the waterline plane). The window
+    shrinks to half the freeboard for a deck lower than 2 half_window above the waterline."""
+    freeboard = np.asarray(tris, float)[..., 2].max()
+    half_window = min(half_window, 0.5 * freeboard)
     zs = np.linspace(-half_window, half_window, n)
     xf = np.array([slice_plane(tris, 2, z)[:, :, 0].max() for z in zs])
     slope = np.polyfit(zs, xf, 1)[0]

@@ -202,6 +202,8 @@ def main():
     args2 = ["--length", "100", "--breadth", "18", "--draught", "6", "--depth", "11", "--stem-angle", "25",
              "--waterline-angle", "30", "--flare-angle", "45", "--resolution", "0.8"]
     check_hull("second", args2, kw2, workdir)
+    # a low deck (freeboard 0.5 m, under the stem-angle measurement's +-1 m window)
+    check_hull("low deck", ["--depth", "8.3"], dict(depth=8.3), workdir)
 
     # a deliberately broken mesh is rejected, naming the file
     if res:
