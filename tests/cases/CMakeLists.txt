@@ -1,4 +1,6 @@
 # End-to-end runs of cases/ (CI smoke versions only; full cases are benchmarks).
-add_test(NAME cases.ship_smoke
+add_test(NAME cases.ship_smoke.run
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_smoke.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.ship_smoke PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
+set_tests_properties(cases.ship_smoke.run PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
+
+icefoam_test_environment()

@@ -19,48 +19,39 @@ import sys
 
 import numpy as np
 
+from icefoam import testing
+
 root, work = sys.argv[1], sys.argv[2]
 case = os.path.join(work, "ship_smoke")
 shutil.rmtree(case, ignore_errors=True)
 os.makedirs(case)
 shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
                 ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
-p = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case"), case, "--np", "2",
+p = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py"), case, "--np", "2",
                     "--no-setup"], capture_output=True, text=True, errors="replace")
 print(p.stdout[-3000:], p.stderr[-2000:])
 if p.returncode != 0:
-    sys.exit("FAIL the case did not run (exit %d)" % p.returncode)
-
-fails = []
-
-
-def check(name, ok, detail=""):
-    print("%-4s %s %s" % ("ok" if ok else "FAIL", name, detail))
-    if not ok:
-        fails.append(name)
-
+    testing.fail("the case did not run (exit %d)" % p.returncode)
 
 post = os.path.join(case, "DEM", "post")
 header = open(os.path.join(post, "resistance.txt")).readline().strip()
-check("resistance.txt has a header naming its columns", header.startswith("# time stem_x Fx"), header)
+testing.check(header.startswith("# time stem_x Fx"), "resistance.txt has a header naming its columns", header)
 data = np.loadtxt(os.path.join(post, "resistance.txt"), comments="#")
 summary = json.load(open(os.path.join(post, "summary.json")))
 t, fx, fz = data[:, 0], data[:, 2], data[:, 4]
 before = t < 0.95 * summary["t_first_contact_s"]
-check("no ice force before the stem reaches the ice", np.all(fx[before] == 0) and np.all(fz[before] == 0))
+testing.check(np.all(fx[before] == 0) and np.all(fz[before] == 0), "no ice force before the stem reaches the ice")
 after = t > summary["t_first_contact_s"]
-check("mean ice resistance after contact is positive", -fx[after].mean() > 0, "%.3g N" % -fx[after].mean())
-check("the ice pushes the hull up on average (bow riding onto the ice)", fz[after].mean() > 0, "%.3g N" % fz[after].mean())
-check("bonds break", summary["bonds_broken"] > 10, "%d" % summary["bonds_broken"])
+testing.check(-fx[after].mean() > 0, "mean ice resistance after contact is positive", "%.3g N" % -fx[after].mean())
+testing.check(fz[after].mean() > 0, "the ice pushes the hull up on average (bow riding onto the ice)", "%.3g N" % fz[after].mean())
+testing.check(summary["bonds_broken"] > 10, "bonds break", "%d" % summary["bonds_broken"])
 first_break = summary["crack_sequence"]["t_first_bond_broken_s"]
-check("no bond breaks before the stem touches the ice", first_break is not None
-      and first_break >= summary["t_first_contact_s"], "first at %s s, contact at %.2f s"
+testing.check(first_break is not None
+      and first_break >= summary["t_first_contact_s"], "no bond breaks before the stem touches the ice", "first at %s s, contact at %.2f s"
       % (first_break, summary["t_first_contact_s"]))
-check("VTK files of ice and hull", len(glob.glob(os.path.join(post, "ice_*.vtk"))) > 1
-      and len(glob.glob(os.path.join(post, "hull_*.vtk"))) > 1)
-check("restart files", len(glob.glob(os.path.join(post, "ship.*.restart"))) > 1)
-check("resistance plot", os.path.getsize(os.path.join(post, "resistance.png")) > 10000)
-check("top views of the ice", os.path.getsize(os.path.join(post, "ice_snapshots.png")) > 10000)
-if fails:
-    sys.exit("%d check(s) failed" % len(fails))
-print("all checks passed")
+testing.check(len(glob.glob(os.path.join(post, "ice_*.vtk"))) > 1
+      and len(glob.glob(os.path.join(post, "hull_*.vtk"))) > 1, "VTK files of ice and hull")
+testing.check(len(glob.glob(os.path.join(post, "ship.*.restart"))) > 1, "restart files")
+testing.check(os.path.getsize(os.path.join(post, "resistance.png")) > 10000, "resistance plot")
+testing.check(os.path.getsize(os.path.join(post, "ice_snapshots.png")) > 10000, "top views of the ice")
+testing.finish()

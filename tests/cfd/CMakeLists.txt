@@ -1,13 +1,13 @@
-# CFD tests: damBreakTiny serial vs decomposePar + mpirun -np 2 + reconstructPar,
+# CFD tests: tests/cfd/damBreakTiny serial vs decomposePar + mpirun -np 2 + reconstructPar,
 # water-volume conservation, surge-front plausibility. Needs the iceInterFoam target built.
 if(NOT DEFINED ICEFOAM_SOURCE_DIR)
     get_filename_component(ICEFOAM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 endif()
 
-add_test(NAME cfd_damBreakTiny_serial_vs_parallel
+add_test(NAME cfd.dam_break.serial_vs_parallel
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_damBreakTiny.py"
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
-set_tests_properties(cfd_damBreakTiny_serial_vs_parallel PROPERTIES
+set_tests_properties(cfd.dam_break.serial_vs_parallel PROPERTIES
     TIMEOUT 300 PROCESSORS 2 LABELS "cfd;mpi")
 
 # reconstructCheck: OpenFOAM utility (wmake, like the solver) that reconstructs a uniform
@@ -25,16 +25,18 @@ add_custom_command(
     VERBATIM)
 add_custom_target(reconstructCheck ALL DEPENDS "${_reconstruct_check_exe}")
 
-add_test(NAME cfd_reconstruct_uniform_flux
+add_test(NAME cfd.reconstruct.uniform_flux
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_reconstruct.py"
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
-set_tests_properties(cfd_reconstruct_uniform_flux PROPERTIES TIMEOUT 120 LABELS "cfd")
+set_tests_properties(cfd.reconstruct.uniform_flux PROPERTIES TIMEOUT 120 LABELS "cfd")
 
-# Hull in calm water (scripts/cfd/mesh_hull + cfd_solver/templates/hullCalmWater):
+# Hull in calm water (scripts/mesh_hull.py + cases/common/CFD/hullCalmWater, hullDoubleBody):
 # mesh_hull error handling, hull at rest (flat surface, hydrostatics), 5 kn resistance
 # vs ITTC-1957, serial vs mpirun -np 2. Coarse mesh (h = 4 m, ~5e3 cells), ~20 s on 2 quiet cores.
-add_test(NAME cfd_hullCalmWater
+add_test(NAME cfd.hull.calm_water_and_double_body
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_hullCalmWater.py"
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
-set_tests_properties(cfd_hullCalmWater PROPERTIES
+set_tests_properties(cfd.hull.calm_water_and_double_body PROPERTIES
     TIMEOUT 600 PROCESSORS 2 LABELS "cfd;mpi")
+
+icefoam_test_environment()

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Serial vs parallel (2 ranks) run of cfd_solver/cases/damBreakTiny with iceInterFoam.
+"""Serial vs parallel (2 ranks) run of tests/cfd/damBreakTiny with iceInterFoam.
 
 Checks (physics against physics, see TOLERANCES below):
   1. water volume sum(alpha*V) is conserved over every time step (serial and parallel);
@@ -21,6 +21,9 @@ import time
 
 import numpy as np
 
+from icefoam import testing
+from icefoam.openfoam import read_internal_field, write_times
+
 # Tolerances. Measured serial/parallel differences are <= 4e-6 (alpha L1, U RMS) and
 # < 1e-5 m (front): solver tolerances (1e-9..1e-10) and the decomposition only.
 # A 1 % change of g gives front 1.7e-3 m, alpha L1 6.7e-3, U RMS 3.6e-3 at t = 0.2 s,
@@ -33,7 +36,7 @@ RITTER_FRACTION = (0.4, 1.0)   # mean front speed / (2 sqrt(g H0)), 0.08 s .. en
 
 A, H0, G = 0.1, 0.2, 9.81  # column width, height [m], gravity [m/s^2] (setFieldsDict, constant/g)
 L_TANK, H_TANK, T_END = 0.5, 0.25, 0.2   # blockMeshDict, controlDict
-CASE = "cfd_solver/cases/damBreakTiny"
+CASE = "tests/cfd/damBreakTiny"
 
 
 def sh(cmd, cwd, env, log):
@@ -45,29 +48,6 @@ def sh(cmd, cwd, env, log):
         with open(os.path.join(cwd, log)) as f:
             tail = f.read()[-3000:]
         raise RuntimeError(f"'{cmd}' failed in {cwd} (rc {r.returncode}):\n{tail}")
-
-
-def read_internal_field(path):
-    """internalField of an ascii OpenFOAM vol field: (n,) scalars or (n, 3) vectors."""
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"internalField\s+(uniform|nonuniform)\s+", text)
-    if m is None:
-        raise ValueError(f"no internalField in {path}")
-    rest = text[m.end():]
-    if m.group(1) == "uniform":
-        val = rest[: rest.index(";")].strip("() \n")
-        return np.array([float(v) for v in val.split()])
-    m2 = re.match(r"List<(\w+)>\s*(\d+)\s*\(", rest)
-    n = int(m2.group(2))
-    body = rest[m2.end():]
-    body = body[: body.index(")\n;")] if m2.group(1) != "scalar" else body[: body.index(")")]
-    vals = np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float)
-    return vals.reshape(n, -1).squeeze()
-
-
-def write_times(case):
-    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", d) and d != "0"), key=float)
 
 
 def water_volume_history(case):
@@ -103,13 +83,6 @@ def main():
     scratch = os.path.join(build, "tests", "cfd")
     os.makedirs(scratch, exist_ok=True)
     work = tempfile.mkdtemp(prefix="damBreakTiny_", dir=scratch)
-    failures = []
-
-    def check(ok, what):
-        print(("  ok    " if ok else "  FAIL  ") + what)
-        if not ok:
-            failures.append(what)
-
     runs = {}
     for name, opts in (("serial", ""), ("parallel", "-np 2")):
         case = os.path.join(work, name)
@@ -123,10 +96,10 @@ def main():
 
     s, p = runs["serial"], runs["parallel"]
     with open(os.path.join(p, "log.iceInterFoam")) as f:
-        check(re.search(r"^nProcs\s*:\s*2\s*$", f.read(), re.M) is not None, "parallel run used 2 ranks")
+        testing.check(re.search(r"^nProcs\s*:\s*2\s*$", f.read(), re.M) is not None, "parallel run used 2 ranks")
     V = read_internal_field(os.path.join(s, "0", "V"))
     C = read_internal_field(os.path.join(s, "0", "C"))
-    check(np.array_equal(C, read_internal_field(os.path.join(p, "0", "C"))),
+    testing.check(np.array_equal(C, read_internal_field(os.path.join(p, "0", "C"))),
           "reconstructed mesh has the serial cell order")
     dy = 2 * C[:, 1].min()      # bottom-row cell height
     uref = np.sqrt(G * H0)
@@ -137,13 +110,13 @@ def main():
         t, vol = water_volume_history(case)
         drift = np.max(np.abs(vol - v0)) / v0
         v_col = A * H0 * V.sum() / (L_TANK * H_TANK)     # column area x 2D thickness
-        check(abs(v0 - v_col) / v_col < 1e-9 and drift <= VOLUME_REL_TOL,
+        testing.check(abs(v0 - v_col) / v_col < 1e-9 and drift <= VOLUME_REL_TOL,
               f"{name}: water volume V0 = {v0:.6e} m^3, max |V(t)-V0|/V0 = {drift:.2e}"
               f" over {len(t)} steps (tol {VOLUME_REL_TOL:g})")
 
     # 2. serial vs parallel at every write time
     times = write_times(s)
-    check(times == write_times(p) and times and float(times[-1]) == T_END,
+    testing.check(times == write_times(p) and times and float(times[-1]) == T_END,
           f"same write times, ending at {T_END} s: {times}")
     fronts = []
     for tn in times:
@@ -155,32 +128,28 @@ def main():
         l1 = np.sum(np.abs(a_s - a_p) * V) / np.sum(a_s * V)
         w = a_s * V
         du = np.sqrt(np.sum(w * np.sum((U_s - U_p) ** 2, axis=1)) / np.sum(w)) / uref
-        check(abs(xf_s - xf_p) <= FRONT_ABS_TOL and l1 <= ALPHA_L1_TOL and du <= U_REL_TOL,
+        testing.check(abs(xf_s - xf_p) <= FRONT_ABS_TOL and l1 <= ALPHA_L1_TOL and du <= U_REL_TOL,
               f"t = {tn:5s}: front serial {xf_s:.4f} m, parallel {xf_p:.4f} m (tol {FRONT_ABS_TOL:g});"
               f" alpha L1 {l1:.1e} (tol {ALPHA_L1_TOL:g}); U RMS {du:.1e} (tol {U_REL_TOL:g})")
         fronts.append((float(tn), xf_s))
 
     # 3. physical plausibility of the surge front
     tf = np.array(fronts)
-    check(np.all(np.diff(tf[:, 1]) > 0) and tf[0, 1] > A, f"front advances: {np.round(tf[:, 1], 4).tolist()} m")
+    testing.check(np.all(np.diff(tf[:, 1]) > 0) and tf[0, 1] > A, f"front advances: {np.round(tf[:, 1], 4).tolist()} m")
     late = tf[tf[:, 0] >= 0.08 - 1e-9]      # after the initial acceleration
     speed = (late[-1, 1] - late[0, 1]) / (late[-1, 0] - late[0, 0])
     ritter = 2 * uref
     lo, hi = RITTER_FRACTION
-    check(lo * ritter <= speed <= hi * ritter,
+    testing.check(lo * ritter <= speed <= hi * ritter,
           f"front speed {speed:.3f} m/s = {speed / ritter:.2f} x Ritter 2 sqrt(g H0) = {ritter:.3f} m/s"
           f" (allowed {lo}..{hi})")
 
-    if failures:
-        print(f"FAILED ({len(failures)} checks); cases kept in {work}")
-        return 1
-    print("PASSED")
-    if not keep:
-        shutil.rmtree(work)
-    else:
+    if testing.failures() or keep:
         print(f"cases kept in {work}")
-    return 0
+    else:
+        shutil.rmtree(work)
+    testing.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Hull in calm water: scripts/cfd/mesh_hull + cfd_solver/templates/hullCalmWater + iceInterFoam.
+"""Hull in calm water: scripts/mesh_hull.py + cases/common/CFD/hullCalmWater + iceInterFoam.
 
 Coarse mesh (h = 4 m, about 5e3 cells, half domain); bounds and measured values in
 docs/cfd.md:
@@ -19,7 +19,7 @@ docs/cfd.md:
      SERIAL_PARALLEL_TOL; transient-only options refused.
 
 Usage: test_hullCalmWater.py <ICEFOAM_SOURCE_DIR> <CMAKE_BINARY_DIR> [--keep]
-Hull: scripts/make_hull --out hull.stl.
+Hull: scripts/make_hull.py --out hull.stl.
 """
 import json
 import os
@@ -30,22 +30,23 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import hull_resistance  # noqa: E402
-from openfoam_fields import read_internal_field  # noqa: E402
+from icefoam import materials, testing
+from icefoam.case import KNOT
+from icefoam.hull_cfd import resistance as hull_resistance
+from icefoam.openfoam import read_internal_field
 
 H = 4.0                      # basic cell size [m] (background 32 m)
 REST_T = 10.0                # s, hull at rest
 SPEED_KN, RAMP, END, WINDOW = 5.0, 5.0, 15.0, 5.0   # moving run; mean over the last WINDOW s
-RHO, G = 1025.0, 9.81
+RHO, G = materials.DEFAULT["rho_water"], materials.DEFAULT["gravity"]
 
 # Tolerances (make_hull hull, h = 4 m; measured values in docs/cfd.md, "Measured"):
 # At rest the calm water is an exact discrete equilibrium once no cell straddles z = 0
-# (mesh_hull pins the snapped waterline points, scripts/cfd/pin_waterline), snGrad(rho) is
+# (mesh_hull pins the snapped waterline points, scripts/pin_waterline.py), snGrad(rho) is
 # uncorrected and the time step stays below ~0.5 sqrt(h/g) (run_hull's default 0.4 sqrt(h/g)):
 # measured 6e-14 m/s at 10 s (was 2.1 m/s with the plain snapped mesh). The bounds are physics:
 # 1 % of the 5 kn ship speed anywhere in the water, no mixed cells, volume to round-off.
-V_SHIP = SPEED_KN * 1852 / 3600
+V_SHIP = SPEED_KN * KNOT
 VOLUME_REL_TOL = 1e-9        # water volume change / volume at rest (measured 0)
 SURFACE_BAND = 1e-6          # mixed cells (0.01 < alpha < 0.99) at rest: none (measured none)
 U_FAR_MAX = 0.001 * V_SHIP   # m/s, water > 20 m from the hull at rest (measured 6e-14)
@@ -79,22 +80,15 @@ def write_stl(tris, path):
 
 
 def main():
-    root, _build = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    root = os.path.abspath(sys.argv[1])
     keep = "--keep" in sys.argv
     env = dict(os.environ, ICEFOAM_ROOT=root, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     work = tempfile.mkdtemp(prefix="hullCalmWater_")
-    fails = []
-
-    def check(ok, msg):
-        print(("PASS " if ok else "FAIL ") + msg, flush=True)
-        if not ok:
-            fails.append(msg)
-
     try:
         stl = os.path.join(work, "hull.stl")
-        subprocess.run([os.path.join(root, "scripts", "make_hull"), "--out", stl], check=True)
-        mesh = [os.path.join(root, "scripts", "cfd", "mesh_hull")]
-        runh = [os.path.join(root, "scripts", "cfd", "run_hull")]
+        subprocess.run([os.path.join(root, "scripts", "make_hull.py"), "--out", stl], check=True)
+        mesh = [os.path.join(root, "scripts", "mesh_hull.py")]
+        runh = [os.path.join(root, "scripts", "run_hull.py")]
 
         # 0. error handling
         tris = []
@@ -111,14 +105,14 @@ def main():
                  "needs the pinned waterline")):
             r = subprocess.run(mesh + args + ["--cell-size", str(H), "--case", os.path.join(work, "bad"),
                                               "--check-only"], capture_output=True, text=True)
-            check(r.returncode == 2 and expect in r.stderr, f"mesh_hull rejects {name}: rc {r.returncode}, "
+            testing.check(r.returncode == 2 and expect in r.stderr, f"mesh_hull rejects {name}: rc {r.returncode}, "
                   f"'{r.stderr.strip()[:120]}'")
 
         # mesh
         case = os.path.join(work, "h4")
         subprocess.run(mesh + ["--stl", stl, "--cell-size", str(H), "--case", case], check=True, env=env)
         info = json.load(open(os.path.join(case, "meshInfo.json")))
-        check(info["checkMesh_ok"], f"checkMesh OK, {info['cells']} cells")
+        testing.check(info["checkMesh_ok"], f"checkMesh OK, {info['cells']} cells")
 
         # 1. at rest
         subprocess.run(runh + ["--case", case, "--speed-kn", "0", "--end", str(REST_T)], check=True, env=env)
@@ -138,19 +132,19 @@ def main():
         far = water & (dist > 20)
         vol = np.loadtxt(os.path.join(case, "postProcessing", "waterVolume", "0", "volFieldValue.dat"))
         dv = np.max(np.abs(vol[:, 1] - vol[0, 1])) / vol[0, 1]
-        check(dv < VOLUME_REL_TOL, f"at rest: water volume change {dv:.2e} < {VOLUME_REL_TOL:g}")
+        testing.check(dv < VOLUME_REL_TOL, f"at rest: water volume change {dv:.2e} < {VOLUME_REL_TOL:g}")
         mixed = (a > 0.01) & (a < 0.99)
         zmix = np.max(np.abs(C[mixed, 2])) if mixed.any() else 0.0
-        check(zmix < SURFACE_BAND, f"at rest: {int(mixed.sum())} mixed cells, up to |z| = {zmix:.2f} m "
+        testing.check(zmix < SURFACE_BAND, f"at rest: {int(mixed.sum())} mixed cells, up to |z| = {zmix:.2f} m "
               f"(< {SURFACE_BAND:g} m: the surface stays on the z = 0 faces)")
-        check(m[far].max() < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
+        testing.check(m[far].max() < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
               f"{m[far].max():.2e} m/s < {U_FAR_MAX:g}")
-        check(m[water].max() < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water {m[water].max():.3f} m/s "
+        testing.check(m[water].max() < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water {m[water].max():.3f} m/s "
               f"< {U_NEAR_MAX:g} (rms {np.sqrt(np.mean(m[water] ** 2)):.3f})")
         deep = water & (C[:, 2] < -2 * H) & (dist > 20)
         ph = -RHO * G * C[deep, 2]
         err = np.max(np.abs(p[deep] - ph) / ph)
-        check(err < P_HYDRO_REL_TOL, f"at rest: hydrostatic p = -rho g z within {err:.2e} < {P_HYDRO_REL_TOL:g} "
+        testing.check(err < P_HYDRO_REL_TOL, f"at rest: hydrostatic p = -rho g z within {err:.2e} < {P_HYDRO_REL_TOL:g} "
               f"({deep.sum()} cells)")
 
         # 2. moving, serial and parallel
@@ -162,21 +156,21 @@ def main():
             res[np_] = hull_resistance.resistance(case, WINDOW)
             res[np_]["run"] = json.load(open(os.path.join(case, "runInfo.json")))
             if np_ == 1:
-                subprocess.run([os.path.join(root, "scripts", "cfd", "plot_resistance"), "--case", case, "--ittc",
+                subprocess.run([os.path.join(root, "scripts", "plot_hull_resistance.py"), "--case", case, "--ittc",
                                 "--window", str(WINDOW), "--out", os.path.join(work, "resistance.png")],
                                check=True, env=env)
-        V = SPEED_KN * 1852 / 3600
+        V = SPEED_KN * KNOT
         RF, CF, Re = hull_resistance.ittc(V, info.get("waterline_length", info["hull_length"]), info["wetted_area_full"], RHO)
         Rs, Rp = res[1]["mean"], res[2]["mean"]
         print(f"INFO R serial {Rs / 1e3:.2f} kN (pressure {res[1]['mean_p'] / 1e3:.2f}, viscous "
               f"{res[1]['mean_v'] / 1e3:.2f}), parallel {Rp / 1e3:.2f} kN, ITTC-57 R_F {RF / 1e3:.2f} kN "
               f"(S {info['wetted_area_full']:.0f} m2, Re {Re:.3g}); wall s per simulated s: serial "
               f"{res[1]['run']['wall_s_per_sim_s']}, np 2 {res[2]['run']['wall_s_per_sim_s']}")
-        check(ITTC_RATIO[0] < Rs / RF < ITTC_RATIO[1], f"R / R_F = {Rs / RF:.2f} in {ITTC_RATIO}")
-        check(VISCOUS_RATIO[0] < res[1]["mean_v"] / RF < VISCOUS_RATIO[1],
+        testing.check(ITTC_RATIO[0] < Rs / RF < ITTC_RATIO[1], f"R / R_F = {Rs / RF:.2f} in {ITTC_RATIO}")
+        testing.check(VISCOUS_RATIO[0] < res[1]["mean_v"] / RF < VISCOUS_RATIO[1],
               f"R_viscous / R_F = {res[1]['mean_v'] / RF:.2f} in {VISCOUS_RATIO}")
         d = abs(Rs - Rp) / abs(Rs)
-        check(d < SERIAL_PARALLEL_TOL, f"serial vs np 2: {d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
+        testing.check(d < SERIAL_PARALLEL_TOL, f"serial vs np 2: {d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
 
         # 3. steady double body on the same mesh's water cells
         dbcase = os.path.join(work, "h4db")
@@ -184,11 +178,11 @@ def main():
                        check=True, env=env)
         dbinfo = json.load(open(os.path.join(dbcase, "meshInfo.json")))
         n_water = int((C[:, 2] < 0).sum())
-        check(dbinfo["cells"] == n_water and dbinfo["checkMesh_ok"] and dbinfo["waterplane_faces"] > 0,
+        testing.check(dbinfo["cells"] == n_water and dbinfo["checkMesh_ok"] and dbinfo["waterplane_faces"] > 0,
               f"double body: {dbinfo['cells']} cells = the {n_water} water cells of the VOF mesh, "
               f"{dbinfo['waterplane_faces']} waterplane faces, checkMesh OK")
         r = subprocess.run(runh + ["--case", dbcase, "--ramp", "10"], capture_output=True, text=True, env=env)
-        check(r.returncode != 0 and "are for the transient" in r.stderr,
+        testing.check(r.returncode != 0 and "are for the transient" in r.stderr,
               f"run_hull refuses --ramp on the double-body case: rc {r.returncode}")
         steady = {}
         for np_ in (1, 2):
@@ -196,13 +190,13 @@ def main():
                                capture_output=True, text=True, env=env)
             print(r.stdout.strip())
             steady[np_] = json.load(open(os.path.join(dbcase, "runInfo.json")))
-            check(r.returncode == 0, f"double body np {np_} converges: stopped by {steady[np_]['stopped_by']} "
+            testing.check(r.returncode == 0, f"double body np {np_} converges: stopped by {steady[np_]['stopped_by']} "
                   f"after {steady[np_]['steps']} iterations, {steady[np_]['solver_wall_s']:.1f} s")
         Rs, Rp = steady[1]["R"], steady[2]["R"]
         d = abs(Rs - Rp) / abs(Rs)
-        check(d < SERIAL_PARALLEL_TOL, f"double body serial vs np 2: {Rs / 1e3:.2f} / {Rp / 1e3:.2f} kN, "
+        testing.check(d < SERIAL_PARALLEL_TOL, f"double body serial vs np 2: {Rs / 1e3:.2f} / {Rp / 1e3:.2f} kN, "
               f"{d * 100:.2f} % < {SERIAL_PARALLEL_TOL * 100:g} %")
-        check(VISCOUS_RATIO[0] < steady[2]["R_viscous"] / RF < VISCOUS_RATIO[1],
+        testing.check(VISCOUS_RATIO[0] < steady[2]["R_viscous"] / RF < VISCOUS_RATIO[1],
               f"double body R_viscous / R_F = {steady[2]['R_viscous'] / RF:.2f} in {VISCOUS_RATIO}")
         # Bernoulli in the outer (irrotational) flow: ahead of the bow and beside the hull
         sh("postProcess -func writeCellCentres -time 0", dbcase, "log.C", env)
@@ -212,18 +206,15 @@ def main():
         q = 0.5 * V ** 2
         outer = (Cd[:, 0] > hi[0] + 5) | ((Cd[:, 1] > hi[1] + 20) & (Cd[:, 0] > lo[0]) & (Cd[:, 0] < hi[0]))
         dev = np.abs(pd[outer] + 0.5 * np.sum(Ud[outer] ** 2, axis=1) - q) / q
-        check(dev.max() < BERNOULLI_TOL, f"double body: Bernoulli p + |U|^2/2 = V^2/2 within {dev.max():.2e} "
+        testing.check(dev.max() < BERNOULLI_TOL, f"double body: Bernoulli p + |U|^2/2 = V^2/2 within {dev.max():.2e} "
               f"< {BERNOULLI_TOL:g} of V^2/2 ({outer.sum()} outer cells)")
     finally:
         if keep:
             print("kept", work)
         else:
             shutil.rmtree(work, ignore_errors=True)
-    if fails:
-        print(f"{len(fails)} check(s) failed")
-        return 1
-    return 0
+    testing.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -21,6 +21,8 @@ import subprocess
 import sys
 import tempfile
 
+from icefoam import testing
+
 TOL = 1e-12
 
 SKEWED_BLOCK = """FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
@@ -73,7 +75,6 @@ def main():
     src = os.path.abspath(sys.argv[1])
     env = dict(os.environ, ICEFOAM_ROOT=src)
     tmp = tempfile.mkdtemp(prefix="reconstruct_")
-    failures = []
     try:
         skewed = os.path.join(tmp, "skewed")
         make_case(skewed, SKEWED_BLOCK, env)
@@ -83,22 +84,17 @@ def main():
 
         flat = os.path.join(tmp, "damBreakTiny")
         os.makedirs(flat)
-        with open(os.path.join(src, "cfd_solver/cases/damBreakTiny/system/blockMeshDict")) as f:
+        with open(os.path.join(src, "tests/cfd/damBreakTiny/system/blockMeshDict")) as f:
             make_case(flat, f.read(), env)
         results.append(("2-D damBreakTiny (empty z)", *errors(flat, env)))
 
         for name, cells, own, lib in results:
-            print(f"{name}: {cells} cells, reconstructFlux {own:.2e}, fvc::reconstruct {lib:.2e} (relative, max)")
-            if not own < TOL:
-                failures.append(f"{name}: reconstructFlux error {own:.3e} >= {TOL:g}")
+            testing.check(own < TOL, f"{name}: {cells} cells, reconstructFlux error {own:.2e} < {TOL:g} "
+                          f"(fvc::reconstruct {lib:.2e}; relative, max)")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print("FAIL\n  " + "\n  ".join(failures))
-        return 1
-    print("PASS")
-    return 0
+    testing.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -29,3 +29,5 @@ add_test(NAME coupling.fix_fluid_force.errors
 set_tests_properties(coupling.fix_fluid_force.heave_np1 coupling.fix_fluid_force.heave_np2
   coupling.fix_fluid_force.errors PROPERTIES LABELS "coupling;liggghts" TIMEOUT 120)
 set_tests_properties(coupling.fix_fluid_force.heave_np2 PROPERTIES PROCESSORS 2)
+
+icefoam_test_environment()

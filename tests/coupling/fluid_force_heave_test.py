@@ -47,11 +47,10 @@ import argparse
 import math
 import os
 import subprocess
-import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run  # noqa: E402
+from icefoam import liggghts
+from icefoam import testing
 
 R = 0.375
 RHO_I = 900.0
@@ -65,15 +64,6 @@ V_SLIDE = 2.0
 V_SPHERE = 4.0 / 3.0 * math.pi * R ** 3
 MASS = RHO_I * V_SPHERE
 PHI_EQ = RHO_I / RHO_W
-
-failures = []
-
-
-def check(name, ok, detail):
-    print("%-4s %-62s %s" % ("ok" if ok else "FAIL", name, detail))
-    if not ok:
-        failures.append(name)
-
 
 def cap_volume(h):
     s = min(max(R - h, 0.0), 2.0 * R)
@@ -123,7 +113,7 @@ neighbor 0.1 bin
 neigh_modify delay 0
 hard_particles yes
 """
-HEADER = HEADER_BOX + liggghts_run.ice_contact()
+HEADER = HEADER_BOX + liggghts.ice_contact()
 
 SPHERE_X = (-7.5, -2.5, 2.5, 7.5)
 
@@ -199,7 +189,7 @@ def run_physics(args, np, tag):
     rc, log = run_liggghts(args, np, wd, "settle", text)
     if rc != 0 or "ERROR" in log:
         print(log[-3000:])
-        check("%s settle run" % tag, False, "rc=%d" % rc)
+        testing.check(False, "%s settle run" % tag, "rc=%d" % rc)
         return None
     out["settle"] = read_table(os.path.join(wd, "settle.txt"))
 
@@ -212,7 +202,7 @@ def run_physics(args, np, tag):
     rc, log = run_liggghts(args, np, wd, "heave", text)
     if rc != 0 or "ERROR" in log:
         print(log[-3000:])
-        check("%s heave run" % tag, False, "rc=%d" % rc)
+        testing.check(False, "%s heave run" % tag, "rc=%d" % rc)
         return None
     out["heave"] = read_table(os.path.join(wd, "heave.txt"))
 
@@ -235,7 +225,7 @@ def run_physics(args, np, tag):
     rc, log = run_liggghts(args, np, wd, "hold", text)
     if rc != 0 or "ERROR" in log:
         print(log[-3000:])
-        check("%s hold run" % tag, False, "rc=%d" % rc)
+        testing.check(False, "%s hold run" % tag, "rc=%d" % rc)
         return None
     out["hold"] = read_table(os.path.join(wd, "hold.txt"))
     out["hold_warned"] = "'hold forces' over %g s" % (HOLD_N * DT) in log
@@ -266,30 +256,30 @@ def analyse_settle(rows, tag):
         z_mean = sum(zs) / len(zs)
         phi = cap_volume(z_mean) / V_SPHERE
         phis[i] = phi
-        check("%s settle %s: draft phi(mean z) = rho_i/rho_w" % (tag, label),
-              abs(phi / PHI_EQ - 1.0) < 0.01,
+        testing.check(abs(phi / PHI_EQ - 1.0) < 0.01,
+              "%s settle %s: draft phi(mean z) = rho_i/rho_w" % (tag, label),
               "phi = %.5f vs %.5f (%.3f %%), z_mean = %.5f vs z_eq = %.5f m"
               % (phi, PHI_EQ, 100 * (phi / PHI_EQ - 1.0), z_mean, H_EQ))
         amp_last = 0.5 * (max(zs) - min(zs))
         z_first = [r[col] for r in first]
         amp_first = 0.5 * (max(z_first) - min(z_first))
         offset = abs(z0 - H_EQ)
-        check("%s settle %s: decayed below 10 %% of release offset" % (tag, label),
-              amp_last < 0.1 * offset and amp_last < amp_first,
+        testing.check(amp_last < 0.1 * offset and amp_last < amp_first,
+              "%s settle %s: decayed below 10 %% of release offset" % (tag, label),
               "amplitude %.4f m over the first 6 T, %.4f m over the last 6 T (offset %.3f m)"
               % (amp_first, amp_last, offset))
     weight2 = 2.0 * MASS * G
     for k, (label, col) in enumerate((("N=1", 5), ("N=10", 7))):
         fb = sum(r[col] for r in last) / len(last)
-        check("%s settle %s: mean buoyancy = weight" % (tag, label), abs(fb / weight2 - 1.0) < 0.01,
+        testing.check(abs(fb / weight2 - 1.0) < 0.01, "%s settle %s: mean buoyancy = weight" % (tag, label),
               "%.2f N vs %.2f N (%.3f %%)" % (fb, weight2, 100 * (fb / weight2 - 1.0)))
         vs = sum(r[col + 1] for r in last) / len(last)
-        check("%s settle %s: mean submerged volume / total = rho_i/rho_w" % (tag, label),
-              abs(vs / (2 * V_SPHERE) / PHI_EQ - 1.0) < 0.01,
+        testing.check(abs(vs / (2 * V_SPHERE) / PHI_EQ - 1.0) < 0.01,
+              "%s settle %s: mean submerged volume / total = rho_i/rho_w" % (tag, label),
               "%.5f vs %.5f" % (vs / (2 * V_SPHERE), PHI_EQ))
     for a, b in ((0, 2), (1, 3)):
-        check("%s settle update_every 10 vs 1 (sphere %d vs %d)" % (tag, b + 1, a + 1),
-              abs(phis[b] / phis[a] - 1.0) < 0.01, "phi %.5f vs %.5f" % (phis[b], phis[a]))
+        testing.check(abs(phis[b] / phis[a] - 1.0) < 0.01,
+              "%s settle update_every 10 vs 1 (sphere %d vs %d)" % (tag, b + 1, a + 1), "phi %.5f vs %.5f" % (phis[b], phis[a]))
 
 
 def cycle_amplitudes(rows, col, crossings):
@@ -315,22 +305,22 @@ def analyse_heave(rows, tag):
         tc = upward_crossings(rows, col, H_EQ)
         n = len(tc) - 1
         if n < 10:
-            check("%s heave %s: oscillates" % (tag, label), False, "%d cycles" % n)
+            testing.check(False, "%s heave %s: oscillates" % (tag, label), "%d cycles" % n)
             continue
         period = (tc[-1] - tc[0]) / n
         amps = cycle_amplitudes(rows, col, tc)
         a_rms = math.sqrt(sum(a * a for a in amps) / len(amps))  # the correction goes with A^2
         t_nl = period_with_amplitude(a_rms)
-        check("%s heave %s: period vs linearised cap model" % (tag, label),
-              abs(period / T_LIN - 1.0) < 0.01,
+        testing.check(abs(period / T_LIN - 1.0) < 0.01,
+              "%s heave %s: period vs linearised cap model" % (tag, label),
               "T = %.5f s vs T0 = %.5f s (%+.3f %%), %d cycles" % (period, T_LIN, 100 * (period / T_LIN - 1), n))
-        check("%s heave %s: period with amplitude correction" % (tag, label),
-              abs(period / t_nl - 1.0) < 0.002,
+        testing.check(abs(period / t_nl - 1.0) < 0.002,
+              "%s heave %s: period with amplitude correction" % (tag, label),
               "T = %.5f s vs T(A_rms = %.4f m) = %.5f s (%+.3f %%)"
               % (period, a_rms, t_nl, 100 * (period / t_nl - 1)))
         if not drag:
             spread = max(abs(a / amps[0] - 1.0) for a in amps)
-            check("%s heave %s: amplitude conserved without drag" % (tag, label), spread < 0.005,
+            testing.check(spread < 0.005, "%s heave %s: amplitude conserved without drag" % (tag, label),
                   "A = %.5f .. %.5f m (max change %.3f %%)" % (min(amps), max(amps), 100 * spread))
         else:
             inv = [1.0 / a for a in amps]
@@ -338,8 +328,8 @@ def analyse_heave(rows, tag):
             xm = sum(xs) / len(xs)
             ym = sum(inv) / len(inv)
             slope = sum((x - xm) * (y - ym) for x, y in zip(xs, inv)) / sum((x - xm) ** 2 for x in xs)
-            check("%s heave %s: quadratic-drag decay 1/A_n slope" % (tag, label),
-                  abs(slope / slope_expected - 1.0) < 0.05 and amps[-1] < 0.8 * amps[0],
+            testing.check(abs(slope / slope_expected - 1.0) < 0.05 and amps[-1] < 0.8 * amps[0],
+                  "%s heave %s: quadratic-drag decay 1/A_n slope" % (tag, label),
                   "%.4f vs (8/3) c/m = %.4f 1/(m cycle) (%+.2f %%); A %.4f -> %.4f m"
                   % (slope, slope_expected, 100 * (slope / slope_expected - 1), amps[0], amps[-1]))
 
@@ -347,7 +337,7 @@ def analyse_heave(rows, tag):
 def analyse_hold(rows, warned, tag):
     ref = [r[1] for r in rows]
     diff = max(abs(r[3] - z) for r, z in zip(rows, ref))
-    check("%s hold field, update_every %d = update_every 1 in still water" % (tag, HOLD_N), diff < 1e-12,
+    testing.check(diff < 1e-12, "%s hold field, update_every %d = update_every 1 in still water" % (tag, HOLD_N),
           "max |dz| = %.2e m" % diff)
     # zero-order hold of the buoyancy: delay Delta/2, negative damping
     # zeta = omega Delta / 4, amplitude x exp(pi omega Delta / 2) per cycle
@@ -362,11 +352,11 @@ def analyse_hold(rows, warned, tag):
         xm = sum(xs) / len(xs)
         ym = sum(logs) / len(logs)
         slope = sum((x - xm) * (y - ym) for x, y in zip(xs, logs)) / sum((x - xm) ** 2 for x in xs)
-        check("%s hold forces (%s): heave grows by exp(pi w0 Delta / 2) per cycle" % (tag, label),
-              abs(slope / expected - 1.0) < 0.05,
+        testing.check(abs(slope / expected - 1.0) < 0.05,
+              "%s hold forces (%s): heave grows by exp(pi w0 Delta / 2) per cycle" % (tag, label),
               "ln growth %.4f vs %.4f per cycle (%+.1f %%); A %.4f -> %.4f m over %d cycles"
               % (slope, expected, 100 * (slope / expected - 1), amps[0], amps[-1], len(amps)))
-    check("%s hold forces: the fix warns about the held buoyancy" % tag, warned, "warning %s" % (
+    testing.check(warned, "%s hold forces: the fix warns about the held buoyancy" % tag, "warning %s" % (
         "printed" if warned else "absent"))
     # horizontal drag at the floating draft: x(t) = x0 + ln(1 + k v0 t) / k,
     # k = c / m = 1/2 rho_w C_d phi_eq pi r^2 / m (from v = v0 / (1 + k v0 t));
@@ -376,12 +366,12 @@ def analyse_hold(rows, warned, tag):
     for r in rows:
         x = X_SLIDE + math.log(1.0 + k * V_SLIDE * r[0]) / k
         err = max(err, abs(r[7] - x) / (x - X_SLIDE) if r[0] > 0.1 else 0.0)
-    check("%s slide: floating sphere decelerates as v0 / (1 + k v0 t)" % tag, err < 1e-3,
+    testing.check(err < 1e-3, "%s slide: floating sphere decelerates as v0 / (1 + k v0 t)" % tag,
           "max relative error of the travel %.2e; x %.3f -> %.3f m" % (err, X_SLIDE, rows[-1][7]))
     travel1 = rows[-1][7] - X_SLIDE
     travelN = rows[-1][8] - X_SLIDE
-    check("%s slide: hold forces over %d steps travels as far (tol 1 %%)" % (tag, HOLD_N),
-          abs(travelN / travel1 - 1.0) < 0.01 and rows[-1][8] > 0.5 and X_SLIDE < -0.5,
+    testing.check(abs(travelN / travel1 - 1.0) < 0.01 and rows[-1][8] > 0.5 and X_SLIDE < -0.5,
+          "%s slide: hold forces over %d steps travels as far (tol 1 %%)" % (tag, HOLD_N),
           "%.4f vs %.4f m, crossing x = 0 (the rank boundary with -np 2)" % (travelN, travel1))
 
 
@@ -390,7 +380,7 @@ def compare_runs(a, b, tag):
         ra, rb = a[name], b[name]
         same_len = len(ra) == len(rb)
         diff = max(abs(x - y) for p, q in zip(ra, rb) for x, y in zip(p[1:], q[1:])) if same_len else float("inf")
-        check("%s %s: trajectories identical to 1 rank" % (tag, name), same_len and diff < 1e-9,
+        testing.check(same_len and diff < 1e-9, "%s %s: trajectories identical to 1 rank" % (tag, name),
               "max |dx|, |dz| = %.2e m over %d samples" % (diff, len(ra)))
 
 
@@ -423,14 +413,14 @@ def run_errors(args):
         rc, log = run_liggghts(args, 0, wd, "err%d" % k, text)
         ok = "ERROR" in log and all(e in log for e in expect)
         msg = [l for l in log.splitlines() if "ERROR" in l]
-        check("error: %s" % label, ok, msg[0].strip() if msg else "no ERROR line (rc=%d)" % rc)
+        testing.check(ok, "error: %s" % label, msg[0].strip() if msg else "no ERROR line (rc=%d)" % rc)
     # a good line runs; a gravity that disagrees with fix gravity warns
     for label, g, want_warning in (("valid line runs", G, False), ("gravity mismatch warns", 9.8, True)):
         text = HEADER + "\n".join(tail + [base + "drag 0.5 rotational_damping 0.1 update_every 5",
                                           "fix grav all gravity %g vector 0 0 -1" % g, "run 10"]) + "\n"
         rc, log = run_liggghts(args, 0, wd, "ok_%g" % g, text)
         warned = "WARNING: Fix fluid/force: fix grav accelerates by" in log
-        check(label, rc == 0 and "ERROR" not in log and warned == want_warning,
+        testing.check(rc == 0 and "ERROR" not in log and warned == want_warning, label,
               "rc=%d, warning %s" % (rc, "printed" if warned else "absent"))
 
 
@@ -462,9 +452,9 @@ def main():
                 ref = run_physics(args, args.compare_np, "np%d" % args.compare_np)
                 if ref:
                     compare_runs(res, ref, "np%d vs np%d" % (args.np, args.compare_np))
-    print("total %.1f s; %d failure(s)" % (time.time() - t0, len(failures)))
-    return 1 if failures else 0
+    print("total %.1f s" % (time.time() - t0))
+    testing.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

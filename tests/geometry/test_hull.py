@@ -27,28 +27,13 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
-                       os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "scripts", "pylib"))
+import numpy as np
 
-import numpy as np  # noqa: E402
+from icefoam import hull, liggghts, paths, testing
+from icefoam import stl as stl_io
 
-import hull  # noqa: E402
-import liggghts_run  # noqa: E402
-
-PY = "/usr/bin/python3"
-MAKE_HULL = os.path.join(ROOT, "scripts", "make_hull")
-FAILURES = []
-
-
-def expect(name, cond, detail=""):
-    print("%-4s %s%s" % ("ok" if cond else "FAIL", name, ("  [" + detail + "]") if detail else ""))
-    if not cond:
-        FAILURES.append(name)
-
-
-def close(name, meas, want, tol):
-    expect(name, abs(meas - want) <= tol, "measured %.4f, wanted %.4f, tol %.4g" % (meas, want, tol))
+PY = paths.PYTHON
+MAKE_HULL = os.path.join(paths.SCRIPTS, "make_hull.py")
 
 
 def continuum_volume(p):
@@ -67,43 +52,43 @@ def check_hull(label, args, kw, workdir):
     stl = os.path.join(workdir, label + ".stl")
     t0 = time.time()
     r = subprocess.run([PY, MAKE_HULL, "--out", stl] + args, capture_output=True, text=True, timeout=300)
-    expect("%s: make_hull exits 0 and reports the bow length, volume and wetted area" % label,
-           r.returncode == 0 and "bow length" in r.stdout and "displaced volume" in r.stdout
-           and "wetted surface" in r.stdout, (r.stdout + r.stderr)[-800:] if r.returncode else "")
+    testing.check(r.returncode == 0 and "bow length" in r.stdout and "displaced volume" in r.stdout
+           and "wetted surface" in r.stdout,
+           "%s: make_hull exits 0 and reports the bow length, volume and wetted area" % label, (r.stdout + r.stderr)[-800:] if r.returncode else "")
     if r.returncode:
         return
-    tris = hull.read_stl(stl)
-    topo = hull.check_closed(tris, stl)
-    expect("%s: closed, every edge shared by two oppositely oriented triangles, Euler characteristic 2"
-           % label, topo["euler_characteristic"] == 2, str(topo))
-    vol = hull.check_outward(tris, stl)
-    expect("%s: outward (signed volume > 0)" % label, vol > 0, "%.1f m^3" % vol)
+    tris = stl_io.read_stl(stl)
+    topo = stl_io.check_closed(tris, stl)
+    testing.check(topo["euler_characteristic"] == 2, "%s: closed, every edge shared by two oppositely oriented triangles, Euler characteristic 2"
+           % label, str(topo))
+    vol = stl_io.check_outward(tris, stl)
+    testing.check(vol > 0, "%s: outward (signed volume > 0)" % label, "%.1f m^3" % vol)
     amin, asp, _ = hull.triangle_quality(tris)
-    expect("%s: triangles well shaped for LIGGGHTS (smallest angle > 5 deg > its 0.5 deg soft limit, "
-           "aspect ratio < 50)" % label, amin > 5.0 and asp < 50.0, "min angle %.2f deg, aspect %.2f" % (amin, asp))
+    testing.check(amin > 5.0 and asp < 50.0, "%s: triangles well shaped for LIGGGHTS (smallest angle > 5 deg > its 0.5 deg soft limit, "
+           "aspect ratio < 50)" % label, "min angle %.2f deg, aspect %.2f" % (amin, asp))
 
     p = hull.HullParams(**kw)
     h = p.resolution
     m = hull.measure_all(tris)
     for key, want in (("L", p.length), ("B", p.breadth), ("T", p.draught), ("depth", p.depth)):
-        close("%s: %s" % (label, key), m[key], want, 0.005 * want)
-    close("%s: stem angle" % label, m["stem_angle"], p.stem_angle, 1.0)
-    close("%s: waterline entrance angle" % label, m["waterline_angle"], p.waterline_angle, 1.0)
-    close("%s: flare angle (frame at half the bow length, x = %.2f m)" % (label, m["flare_station_x"]),
+        testing.check_within("%s: %s" % (label, key), m[key], want, 0.005 * want)
+    testing.check_within("%s: stem angle" % label, m["stem_angle"], p.stem_angle, 1.0)
+    testing.check_within("%s: waterline entrance angle" % label, m["waterline_angle"], p.waterline_angle, 1.0)
+    testing.check_within("%s: flare angle (frame at half the bow length, x = %.2f m)" % (label, m["flare_station_x"]),
           m["flare_angle"], p.flare_angle, 1.0)
-    close("%s: bow length vs the construction (one resolution step)" % label, m["bow_length"], p.bow_length, h)
-    close("%s: stem at the waterline at x = 0" % label, m["x_max"] - (p.depth - p.draught) / p.tan_stem, 0.0, 1e-6)
+    testing.check_within("%s: bow length vs the construction (one resolution step)" % label, m["bow_length"], p.bow_length, h)
+    testing.check_within("%s: stem at the waterline at x = 0" % label, m["x_max"] - (p.depth - p.draught) / p.tan_stem, 0.0, 1e-6)
 
     v_div = m["displaced_volume"]
     v_z = hull.volume_by_slices(tris, 2, n=200)
     v_x = hull.volume_by_slices(tris, 0, n=400)
     v_c = continuum_volume(p)
-    close("%s: displaced volume, divergence theorem vs waterplane-area sum (rel.)" % label, v_div / v_z, 1.0, 0.01)
-    close("%s: displaced volume, divergence theorem vs transverse-section sum (rel.)" % label,
+    testing.check_within("%s: displaced volume, divergence theorem vs waterplane-area sum (rel.)" % label, v_div / v_z, 1.0, 0.01)
+    testing.check_within("%s: displaced volume, divergence theorem vs transverse-section sum (rel.)" % label,
           v_div / v_x, 1.0, 0.01)
-    close("%s: displaced volume vs the construction's continuum formula (rel.)" % label, v_div / v_c, 1.0, 0.01)
-    expect("%s: wetted area positive and below the total surface" % label,
-           0 < m["wetted_area"] < hull.hydrostatics(tris, z_wl=1e9)["wetted_area"])
+    testing.check_within("%s: displaced volume vs the construction's continuum formula (rel.)" % label, v_div / v_c, 1.0, 0.01)
+    testing.check(0 < m["wetted_area"] < hull.hydrostatics(tris, z_wl=1e9)["wetted_area"],
+           "%s: wetted area positive and below the total surface" % label)
     print("     %s: %d triangles, V = %.1f (div) %.1f (z-slices) %.1f (x-sections) %.1f (continuum) m^3, "
           "S_wet = %.1f m^2, %.1f s" % (label, len(tris), v_div, v_z, v_x, v_c, m["wetted_area"], time.time() - t0))
     return stl, tris
@@ -157,12 +142,12 @@ run 1
 
 def check_liggghts(binary, stl, ntri, workdir):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    r = subprocess.run([binary, "-log", "none"], input=LIGGGHTS_INPUT.format(stl=stl, contact=liggghts_run.ice_contact()), capture_output=True,
+    r = subprocess.run([binary, "-log", "none"], input=LIGGGHTS_INPUT.format(stl=stl, contact=liggghts.ice_contact()), capture_output=True,
                        text=True, env=env, cwd=workdir, timeout=300)
     out = r.stdout + r.stderr
     ok = (r.returncode == 0 and "mesh hull containing %d triangle(s) successful" % ntri in out
           and "WARNING" not in out and "ERROR" not in out)
-    expect("LIGGGHTS loads the STL as a mesh wall with no warning", ok, "" if ok else out[-1500:])
+    testing.check(ok, "LIGGGHTS loads the STL as a mesh wall with no warning", "" if ok else out[-1500:])
 
 
 def main():
@@ -170,29 +155,29 @@ def main():
     t_start = time.time()
 
     r = subprocess.run([PY, MAKE_HULL, "--help"], capture_output=True, text=True, timeout=60)
-    expect("make_hull --help", r.returncode == 0 and "--flare-angle" in r.stdout and "--resolution" in r.stdout)
+    testing.check(r.returncode == 0 and "--flare-angle" in r.stdout and "--resolution" in r.stdout, "make_hull --help")
     r = subprocess.run([PY, MAKE_HULL, "--out", os.path.join(workdir, "x.stl"), "--depth", "5"],
                        capture_output=True, text=True, timeout=60)
-    expect("infeasible input (depth below the draught) gives a clear error",
-           r.returncode != 0 and "depth" in r.stderr and "Traceback" not in r.stderr, r.stderr.strip())
+    testing.check(r.returncode != 0 and "depth" in r.stderr and "Traceback" not in r.stderr,
+           "infeasible input (depth below the draught) gives a clear error", r.stderr.strip())
 
     # measurement code on a polyhedron with exactly known angles (independent of the generator)
     for phi, alpha in ((20.0, 34.0), (30.0, 25.0)):
         box = planar_bow_box(phi, alpha)
-        hull.check_closed(box, "planar-bow box")
-        hull.check_outward(box, "planar-bow box")
-        close("planar-bow box %g/%g: stem angle" % (phi, alpha), hull.measure_stem_angle(box), phi, 1e-6)
-        close("planar-bow box %g/%g: waterline angle" % (phi, alpha), hull.measure_waterline_angle(box),
+        stl_io.check_closed(box, "planar-bow box")
+        stl_io.check_outward(box, "planar-bow box")
+        testing.check_within("planar-bow box %g/%g: stem angle" % (phi, alpha), hull.measure_stem_angle(box), phi, 1e-6)
+        testing.check_within("planar-bow box %g/%g: waterline angle" % (phi, alpha), hull.measure_waterline_angle(box),
               alpha, 1e-6)
         frame = math.degrees(math.atan(math.tan(math.radians(alpha)) / math.tan(math.radians(phi))))
-        close("planar-bow box %g/%g: frame angle of a plane = atan(tan a / tan phi)" % (phi, alpha),
+        testing.check_within("planar-bow box %g/%g: frame angle of a plane = atan(tan a / tan phi)" % (phi, alpha),
               hull.measure_flare_angle(box)[0], frame, 1e-6)
-        close("planar-bow box %g/%g: bow length b / tan(alpha)" % (phi, alpha), hull.measure_bow_length(box),
+        testing.check_within("planar-bow box %g/%g: bow length b / tan(alpha)" % (phi, alpha), hull.measure_bow_length(box),
               5.0 / math.tan(math.radians(alpha)), 1e-9)
         hs = hull.hydrostatics(box)
         v_exact = 10.0 * 3.0 * (40.0 - 5.0 / math.tan(math.radians(alpha)) / 2.0) - \
             10.0 * 3.0 * 3.0 / (2.0 * math.tan(math.radians(phi)))
-        close("planar-bow box %g/%g: displaced volume (rel.)" % (phi, alpha), hs["displaced_volume"] / v_exact,
+        testing.check_within("planar-bow box %g/%g: displaced volume (rel.)" % (phi, alpha), hs["displaced_volume"] / v_exact,
               1.0, 1e-9)
 
     # the paper's hull (defaults) and a second, different parameter set
@@ -209,39 +194,37 @@ def main():
     if res:
         stl, tris = res
         opened = os.path.join(workdir, "opened.stl")
-        hull.write_stl(opened, np.delete(tris, 1234, axis=0))
+        stl_io.write_stl(opened, np.delete(tris, 1234, axis=0))
         try:
-            hull.check_closed(hull.read_stl(opened), opened)
+            stl_io.check_closed(stl_io.read_stl(opened), opened)
             msg = ""
-        except hull.MeshError as e:
+        except stl_io.MeshError as e:
             msg = str(e)
-        expect("one triangle removed: rejected, message names the file and 3 open edges",
-               opened in msg and "3 open edges" in msg, msg)
+        testing.check(opened in msg and "3 open edges" in msg,
+               "one triangle removed: rejected, message names the file and 3 open edges", msg)
         flipped = tris.copy()
         flipped[77] = flipped[77][::-1]
         try:
-            hull.check_closed(flipped, "flipped.stl")
+            stl_io.check_closed(flipped, "flipped.stl")
             msg = ""
-        except hull.MeshError as e:
+        except stl_io.MeshError as e:
             msg = str(e)
-        expect("one triangle flipped: rejected (3 inconsistently oriented edges)",
-               "flipped.stl" in msg and "3 edges whose two triangles are inconsistently oriented" in msg, msg)
+        testing.check("flipped.stl" in msg and "3 edges whose two triangles are inconsistently oriented" in msg,
+               "one triangle flipped: rejected (3 inconsistently oriented edges)", msg)
         try:
-            hull.check_outward(tris[:, ::-1], "inward.stl")
+            stl_io.check_outward(tris[:, ::-1], "inward.stl")
             msg = ""
-        except hull.MeshError as e:
+        except stl_io.MeshError as e:
             msg = str(e)
-        expect("all triangles reversed: rejected as inward", "inward.stl" in msg and "inward" in msg, msg)
+        testing.check("inward.stl" in msg and "inward" in msg, "all triangles reversed: rejected as inward", msg)
 
     if res and len(sys.argv) > 2:
         check_liggghts(sys.argv[2], res[0], len(res[1]), workdir)
 
-    print("%d failure(s); %.1f s" % (len(FAILURES), time.time() - t_start))
-    if not FAILURES:
+    print("%.1f s" % (time.time() - t_start))
+    if not testing.failures():
         shutil.rmtree(workdir, ignore_errors=True)
-    if FAILURES:
-        print("FAILED: " + "; ".join(FAILURES))
-        sys.exit(1)
+    testing.finish()
 
 
 if __name__ == "__main__":

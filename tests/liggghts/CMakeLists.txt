@@ -1,15 +1,25 @@
 # LIGGGHTS-side tests: each runs liggghts-ice on generated inputs and checks physics.
+# Names: liggghts.<subject>.<check>; each test_<subject>.py is one harness run (icefoam.testing).
 set(PY /usr/bin/python3)
-foreach(name driver bond_pair bond_beam bond_parallel_restart bond_strength_spread bond_timestep mesh_wall_forces
-             floating_sheet)
-  add_test(NAME liggghts.${name}
-           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py $<TARGET_FILE:liggghts-ice>)
-  set_tests_properties(liggghts.${name} PROPERTIES LABELS liggghts)
+foreach(test driver:styles_and_errors bond_pair:loads_and_rupture bond_beam:euler_bernoulli
+             bond_parallel_restart:restart_and_ranks bond_strength_spread:weibull bond_timestep:stability_limit
+             mesh_wall_forces:hull_loads floating_sheet:hydrostatic_draft)
+  string(REPLACE ":" ";" parts ${test})
+  list(GET parts 0 subject)
+  list(GET parts 1 check)
+  add_test(NAME liggghts.${subject}.${check}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_${subject}.py $<TARGET_FILE:liggghts-ice>)
+  set_tests_properties(liggghts.${subject}.${check} PROPERTIES LABELS liggghts)
 endforeach()
 
 # tests that also need the repository root
-foreach(name fragments packing)
-  add_test(NAME liggghts.${name}
-           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py $<TARGET_FILE:liggghts-ice> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(liggghts.${name} PROPERTIES LABELS liggghts TIMEOUT 900)
+foreach(test fragments:labels packing:sheets)
+  string(REPLACE ":" ";" parts ${test})
+  list(GET parts 0 subject)
+  list(GET parts 1 check)
+  add_test(NAME liggghts.${subject}.${check}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_${subject}.py $<TARGET_FILE:liggghts-ice> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(liggghts.${subject}.${check} PROPERTIES LABELS liggghts TIMEOUT 900)
 endforeach()
+
+icefoam_test_environment()

@@ -11,8 +11,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 E, RATIO = 1e9, 2.5
@@ -66,7 +66,7 @@ run {steps}
     deflection = -tip[-1, 1]
     drift = abs(tip[-1, 1] - tip[-5, 1]) / deflection
     if drift > 1e-3:
-        lr.fail("%s: not settled, deflection still changes by %.2e" % (name, drift))
-    lr.check("%s: deflection under %.0f N" % (name, force), deflection, force * compliance, 0.01)
+        testing.fail("%s: not settled, deflection still changes by %.2e" % (name, drift))
+    testing.check_close("%s: deflection under %.0f N" % (name, force), deflection, force * compliance, 0.01)
 
-lr.finish()
+testing.finish()

@@ -7,10 +7,9 @@ import math
 import os
 import sys
 
-import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 E, RATIO, SIGMA_T, TAU_S = 1e9, 2.5, 3e6, 3e6
@@ -58,13 +57,13 @@ run {steps}
     breaks = lr.read_table(os.path.join(wd, "breaks.txt"))
     broke = breaks[breaks[:, 1] > 0]
     if len(broke) == 0:
-        lr.fail("%s: the bond never broke within %d steps" % (mode, steps))
+        testing.fail("%s: the bond never broke within %d steps" % (mode, steps))
     step_break = broke[0, 0]
     # the bond breaks in the first step whose displacement exceeds the strength
-    lr.check("%s: rupture displacement" % mode, step_break * RATE * DT, rupture, TOL)
+    testing.check_close("%s: rupture displacement" % mode, step_break * RATE * DT, rupture, TOL)
     col = 2 if kind == "tension" else 3
     if broke[0, col] != 1:
-        lr.fail("%s: expected a %s rupture, got tension=%d shear=%d" % (mode, kind, broke[0, 2], broke[0, 3]))
+        testing.fail("%s: expected a %s rupture, got tension=%d shear=%d" % (mode, kind, broke[0, 2], broke[0, 3]))
 
     for quantity, k in stiffness.items():
         ratios = []
@@ -73,13 +72,13 @@ run {steps}
             if 0.2 * rupture < disp < 0.95 * rupture:
                 ratios.append(atoms[quantity][0] / (k * disp))
         if not ratios:
-            lr.fail("%s: no dump frames before rupture" % mode)
-        lr.check("%s: %s / (stiffness x displacement), worst frame" % (mode, quantity),
+            testing.fail("%s: no dump frames before rupture" % mode)
+        testing.check_close("%s: %s / (stiffness x displacement), worst frame" % (mode, quantity),
                  max(ratios, key=lambda q: abs(q - 1)), 1.0, TOL)
     # after rupture the spheres carry no load
     last = lr.read_dump(os.path.join(wd, "dump.bond"))[-1][1]
     loads = max(abs(last[q][0]) for q in ("fx", "fy", "fz", "tqx", "tqy", "tqz"))
     if loads > 1e-6:
-        lr.fail("%s: atom 1 still loaded after rupture (%g)" % (mode, loads))
+        testing.fail("%s: atom 1 still loaded after rupture (%g)" % (mode, loads))
 
-lr.finish()
+testing.finish()

@@ -16,8 +16,8 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 STEPS = 2000
@@ -80,16 +80,16 @@ x1, atoms1 = final_state(wd1)
 x2, atoms2 = final_state(wd2)
 print("bonds broken: np1 %g, np2 %g" % (broken1, broken2))
 if broken1 < 5:
-    lr.fail("the plate should break (only %g bonds broke)" % broken1)
+    testing.fail("the plate should break (only %g bonds broke)" % broken1)
 if broken1 != broken2:
-    lr.fail("np1 and np2 broke different numbers of bonds: %g vs %g" % (broken1, broken2))
+    testing.fail("np1 and np2 broke different numbers of bonds: %g vs %g" % (broken1, broken2))
 if not np.array_equal(atoms1["f_bonds"], atoms2["f_bonds"]):
-    lr.fail("np1 and np2 leave different bond counts per atom")
+    testing.fail("np1 and np2 leave different bond counts per atom")
 # summation order differs between 1 and 2 ranks: round-off, not physics
 diff = np.abs(x1 - x2).max()
 print("largest position difference np1 vs np2: %.3e m" % diff)
 if diff > 1e-9:
-    lr.fail("np1 and np2 positions differ by %.3e m (> 1e-9 m)" % diff)
+    testing.fail("np1 and np2 positions differ by %.3e m (> 1e-9 m)" % diff)
 
 # restart: run half, write, read back, run the other half. Contacts are elastic here:
 # LIGGGHTS evaluates contact damping at a run's setup with the full-step velocity, not
@@ -129,19 +129,19 @@ for nprocs in (1, 2):
     print("restart read by %d rank(s): bonds broken %g (uninterrupted %g), largest position difference %.3e m"
           % (nprocs, broken_r, broken1, diff_r))
     if broken_r != broken1 or not np.array_equal(atoms_r["f_bonds"], atoms1["f_bonds"]):
-        lr.fail("the run restarted on %d rank(s) breaks different bonds" % nprocs)
+        testing.fail("the run restarted on %d rank(s) breaks different bonds" % nprocs)
     if diff_r > 1e-9:
-        lr.fail("the run restarted on %d rank(s) ends %.3e m away from the uninterrupted one (> 1e-9 m)"
+        testing.fail("the run restarted on %d rank(s) ends %.3e m away from the uninterrupted one (> 1e-9 m)"
                 % (nprocs, diff_r))
 
 # time step checks: the plate's limit is about 2.3e-4 s
 _, out = lr.run(binary, lr.preamble(BOX) + SETUP.format(dt=3e-4) + "fix integ all nve/sphere\nrun 10\n",
                 expect_fail=True)
 if "exceeds the bond stability limit" not in out:
-    lr.fail("dt = 3e-4 s: expected the bond stability error, got:\n" + out[-1500:])
+    testing.fail("dt = 3e-4 s: expected the bond stability error, got:\n" + out[-1500:])
 print("ok   dt above the limit: " + [l for l in out.splitlines() if "stability limit" in l][0].strip())
 _, out = lr.run(binary, lr.preamble(BOX) + SETUP.format(dt=1.5e-4) + "fix integ all nve/sphere\nrun 10\n")
 if "WARNING" not in out or "bond stability limit" not in out:
-    lr.fail("dt = 1.5e-4 s: expected a warning above the safety fraction")
+    testing.fail("dt = 1.5e-4 s: expected a warning above the safety fraction")
 print("ok   dt above the safety fraction warns")
-lr.finish()
+testing.finish()

@@ -15,8 +15,8 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 E, SIGMA_T = 1e9, 3e6
@@ -61,8 +61,8 @@ run {steps}
     breaks = lr.read_table(os.path.join(wd, "breaks.txt"))
     broke = breaks[breaks[:, 1] > 0]
     if len(broke) == 0:
-        lr.fail(f"seed {seed}: the bond (factor {w:.4f}) never broke within {steps} steps")
-    lr.check(f"seed {seed}: rupture displacement with strength factor {w:.4f}", broke[0, 0] * RATE * DT, rupture, 0.01)
+        testing.fail(f"seed {seed}: the bond (factor {w:.4f}) never broke within {steps} steps")
+    testing.check_close(f"seed {seed}: rupture displacement with strength factor {w:.4f}", broke[0, 0] * RATE * DT, rupture, 0.01)
 
 # 2. statistics of the factors on a lattice, 1 and 2 ranks; atoms one by one so that
 # their tags do not depend on the ranks (as with read_data)
@@ -82,20 +82,20 @@ for nprocs in (1, 2):
     log = open(os.path.join(wd, "log.test")).read()
     found = pattern.search(log)
     if not found:
-        lr.fail(f"np {nprocs}: no 'strength factors' line after the bonds formed in {wd}/log.test")
+        testing.fail(f"np {nprocs}: no 'strength factors' line after the bonds formed in {wd}/log.test")
     stats[nprocs] = found.groups()
 n, mean, cov, low = int(stats[1][0]), float(stats[1][1]), float(stats[1][2]), float(stats[1][3])
 cov_weibull = math.sqrt(math.gamma(1 + 2 / M) / math.gamma(1 + 1 / M) ** 2 - 1)
 if n != 5400:
-    lr.fail(f"{n} bonds formed on the 20 x 20 x 5 lattice, expected 5 400 (nearest neighbours)")
-lr.check("mean strength factor", mean, 1.0, 5 * cov_weibull / math.sqrt(n))
+    testing.fail(f"{n} bonds formed on the 20 x 20 x 5 lattice, expected 5 400 (nearest neighbours)")
+testing.check_close("mean strength factor", mean, 1.0, 5 * cov_weibull / math.sqrt(n))
 # relative standard error of a sample standard deviation: sqrt((kurtosis - 1) / (4 n)),
 # kurtosis 2.75 for m = 5
-lr.check("coefficient of variation of the factors", cov, cov_weibull, 5 * math.sqrt(1.75 / (4 * n)))
+testing.check_close("coefficient of variation of the factors", cov, cov_weibull, 5 * math.sqrt(1.75 / (4 * n)))
 if not 0.0 < low < 0.5:
-    lr.fail(f"smallest of {n} factors is {low} (a Weibull m = 5 sample of this size reaches below 0.5)")
+    testing.fail(f"smallest of {n} factors is {low} (a Weibull m = 5 sample of this size reaches below 0.5)")
 if stats[1] != stats[2]:
-    lr.fail(f"1 and 2 ranks drew different factors: {stats[1]} vs {stats[2]}")
+    testing.fail(f"1 and 2 ranks drew different factors: {stats[1]} vs {stats[2]}")
 print(f"ok   np 1 and np 2 give the same factors: {n} bonds, mean {mean}, CoV {cov}, minimum {low}")
 
 # 3. bad input
@@ -106,7 +106,7 @@ fix bonds all bond/parallel youngs_modulus {E} stiffness_ratio 2.5 tensile_stren
 run 0
 """, expect_fail=True)
 if "weibull_modulus must be 0 (uniform strengths) or >= 1" not in out:
-    lr.fail("weibull_modulus 0.5 was not refused with the expected message")
+    testing.fail("weibull_modulus 0.5 was not refused with the expected message")
 print("ok   weibull_modulus 0.5 refused")
 
-lr.finish()
+testing.finish()

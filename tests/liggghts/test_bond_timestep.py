@@ -21,8 +21,8 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 packing = sys.argv[3] if len(sys.argv) > 3 and sys.argv[2] == "--packing" else "hcp"
@@ -40,7 +40,7 @@ else:
     repo = sys.argv[4]
     work = tempfile.mkdtemp(prefix="ice_dt_")
     data = os.path.join(work, "ice.data")
-    subprocess.run([sys.executable, os.path.join(repo, "scripts", "make_level_ice"), "-o", data, "--liggghts",
+    subprocess.run([sys.executable, os.path.join(repo, "scripts", "make_level_ice.py"), "-o", data, "--liggghts",
                     binary, "--lx", "10", "--ly", "8", "--layers", "2", "--diameter", "0.75", "-q"], check=True)
     ATOMS = lr.PREAMBLE.split("region box")[0].format(procs="* * *") + "read_data %s\n" % data + \
         "neighbor 0.1 bin\nneigh_modify delay 0\nhard_particles yes\n"
@@ -64,7 +64,7 @@ run {steps}
 _, out = lr.run(binary, SCRIPT.format(dt=1.0, every=1, steps=1), expect_fail=True)
 found = re.search(r"exceeds the bond stability limit ([0-9.eE+-]+) s", out)
 if not found:
-    lr.fail("a time step of 1 s was not refused with the bond stability message:\n" + out[-1500:])
+    testing.fail("a time step of 1 s was not refused with the bond stability message:\n" + out[-1500:])
 dt_bond = float(found.group(1))
 print("ok   dt = 1 s refused; dt_bond = %g s (%s packing)" % (dt_bond, packing))
 
@@ -83,8 +83,8 @@ for f in FRACTIONS:
     amplitude[f] = e.std() / e.mean()
     print("| %.3f | %.4g | %d | %.3g %% | %+.3g %% |" % (f, dt, steps, 100 * deviation, 100 * drift))
     if abs(drift) > 0.005 or deviation > 0.05 or not np.isfinite(e).all():
-        lr.fail("f = %.3f: energy drifts by %.3g %% (tol 0.5 %%), largest deviation %.3g %% (tol 5 %%)"
+        testing.fail("f = %.3f: energy drifts by %.3g %% (tol 0.5 %%), largest deviation %.3g %% (tol 5 %%)"
                 % (f, 100 * drift, 100 * deviation))
-lr.check("energy fluctuation ratio f = 0.5 over f = 0.25 (second order: 4)",
+testing.check_close("energy fluctuation ratio f = 0.5 over f = 0.25 (second order: 4)",
          amplitude[0.5] / amplitude[0.25], 4.0, 0.25)
-lr.finish()
+testing.finish()

@@ -8,8 +8,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 env = dict(os.environ, **lr.MPI_ENV)
@@ -22,14 +22,12 @@ def run(args, stdin=None, cwd=None):
 
 
 def expect(name, condition, output=""):
-    print("%-4s %s" % ("ok" if condition else "FAIL", name))
-    if not condition:
-        lr.FAILURES.append(name)
+    if not testing.check(condition, name):
         print(output[-1500:])
 
 
 rc, out = run(["-help"])
-expect("-help lists fix bond/parallel and the stock styles", "bond/parallel" in out and "nve/sphere" in out, out)
+testing.check("bond/parallel" in out and "nve/sphere" in out, "-help lists fix bond/parallel and the stock styles", out)
 
 two_spheres = lr.preamble((-2, 3, -2, 2, -2, 2)) + """
 create_atoms 1 single 0 0 0 units box
@@ -43,24 +41,24 @@ print "BONDS $(f_bonds[1]) E ${E}"
 """
 wd = tempfile.mkdtemp(prefix="ice_driver_")
 rc, out = run(["-var", "E", "2e9", "-log", "mylog.txt"], stdin=two_spheres, cwd=wd)
-expect("input on stdin, -var, -log", rc == 0 and "BONDS 1 E 2e9" in out
-       and os.path.exists(os.path.join(wd, "mylog.txt")), out)
+testing.check(rc == 0 and "BONDS 1 E 2e9" in out
+       and os.path.exists(os.path.join(wd, "mylog.txt")), "input on stdin, -var, -log", out)
 
 with open(os.path.join(wd, "in.two"), "w") as f:
     f.write(two_spheres)
 rc, out = run(["-in", "in.two", "-var", "E", "1e9", "-screen", "screen.txt", "-echo", "screen"], cwd=wd)
 screen = open(os.path.join(wd, "screen.txt")).read() if os.path.exists(os.path.join(wd, "screen.txt")) else ""
-expect("-in, -screen, -echo", rc == 0 and "BONDS 1 E 1e9" in screen and "fix bonds all" in screen, out + screen)
+testing.check(rc == 0 and "BONDS 1 E 1e9" in screen and "fix bonds all" in screen, "-in, -screen, -echo", out + screen)
 
 for nprocs in (1, 2):
     _, out = lr.run(binary, two_spheres.replace("${E}", "1e9"), nprocs=nprocs)
-    expect("our fix runs under mpirun -np %d" % nprocs, "BONDS 1 E" in out, out)
+    testing.check("BONDS 1 E" in out, "our fix runs under mpirun -np %d" % nprocs, out)
 
 rc, out = run([], stdin=two_spheres.replace("bond/parallel", "bond/paralel").replace("${E}", "1e9"))
-expect("an unknown fix style gives LIGGGHTS's 'Invalid fix style' error",
-       rc != 0 and 'Invalid fix style: "bond/paralel"' in out, out)
+testing.check(rc != 0 and 'Invalid fix style: "bond/paralel"' in out,
+       "an unknown fix style gives LIGGGHTS's 'Invalid fix style' error", out)
 
 rc, out = run([], stdin=two_spheres.replace("youngs_modulus ${E}", "youngs_modulus 1e9 tensile 3"))
-expect("a bad keyword names itself and lists the valid ones",
-       rc != 0 and "unknown keyword 'tensile'" in out and "tensile_strength" in out, out)
-lr.finish()
+testing.check(rc != 0 and "unknown keyword 'tensile'" in out and "tensile_strength" in out,
+       "a bad keyword names itself and lists the valid ones", out)
+testing.finish()

@@ -10,10 +10,9 @@ import os
 import re
 import sys
 
-import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 R, RHO_I, RHO_W = 0.375, 900.0, 1025.0
@@ -61,16 +60,12 @@ log = lr.read_table(os.path.join(wd, "sheet.txt"))
 natoms = int(re.search(r"Created (\d+) atoms", out).group(1))
 volume = natoms * 4.0 / 3.0 * math.pi * R**3
 tail = log[log[:, 0] > 0.8 * log[-1, 0]]
-lr.check("submerged fraction (last 20 %% of %.0f s)" % log[-1, 0], tail[:, 4].mean() / volume, RHO_I / RHO_W, 0.02)
+testing.check_close("submerged fraction (last 20 %% of %.0f s)" % log[-1, 0], tail[:, 4].mean() / volume, RHO_I / RHO_W, 0.02)
 err = abs(tail[:, 1].mean() - z_centre) / (2 * R + LAYER)
-print("%-4s centre height %.4f m vs equilibrium %.4f m: %.2e of the thickness (tol 2e-2)"
-      % ("ok" if err < 0.02 else "FAIL", tail[:, 1].mean(), z_centre, err))
-if err >= 0.02:
-    lr.FAILURES.append("draft")
+testing.check(err < 0.02, "draft: centre height %.4f m vs equilibrium %.4f m: %.2e of the thickness (tol 2e-2)"
+        % (tail[:, 1].mean(), z_centre, err))
 drift = math.hypot(log[-1, 2] - log[0, 2], log[-1, 3] - log[0, 3])
-print("%-4s horizontal drift %.2e m (tol 1e-2 m)" % ("ok" if drift < 1e-2 else "FAIL", drift))
-if drift >= 1e-2:
-    lr.FAILURES.append("drift")
+testing.check(drift < 1e-2, "horizontal drift %.2e m (tol 1e-2 m)" % drift)
 energy_scale = natoms * RHO_I * 4.0 / 3.0 * math.pi * R**3 * 9.81 * 0.01   # weight x 1 cm
 quarter = log[:, 0] / log[-1, 0]
 second, last = log[(quarter > 0.25) & (quarter <= 0.5)], log[quarter > 0.75]
@@ -78,12 +73,7 @@ for name, col in (("kinetic", 5), ("rotational", 6)):
     # peaks over the last quarter against the second: settling, not spinning up
     growing = last[:, col].max() > max(second[:, col].max(), 1e-6 * energy_scale)
     small = last[:, col].max() < 1e-2 * energy_scale
-    print("%-4s %s energy: peak %.3e J in the last quarter, %.3e J in the second (1 %% of weight x 1 cm = %.3e J)"
-          % ("ok" if small and not growing else "FAIL", name, last[:, col].max(), second[:, col].max(),
-             1e-2 * energy_scale))
-    if growing or not small:
-        lr.FAILURES.append(name + " energy")
-if log[-1, 7] != 0:
-    lr.FAILURES.append("bonds broke in still water")
-    print("FAIL %d bonds broke" % log[-1, 7])
-lr.finish()
+    testing.check(small and not growing, "%s energy: peak %.3e J in the last quarter, %.3e J in the second "
+            "(1 %% of weight x 1 cm = %.3e J)" % (name, last[:, col].max(), second[:, col].max(), 1e-2 * energy_scale))
+testing.check(log[-1, 7] == 0, "no bond breaks in still water (%d broke)" % log[-1, 7])
+testing.finish()

@@ -36,8 +36,8 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run  # noqa: E402
+from icefoam import liggghts
+from icefoam import testing
 
 D = 0.75
 GAP = 0.0075
@@ -184,16 +184,6 @@ def parse(stdout, dump_path):
     return out
 
 
-class Checker(object):
-    def __init__(self):
-        self.failures = 0
-
-    def check(self, ok, what):
-        print("%s  %s" % ("PASS" if ok else "FAIL", what))
-        if not ok:
-            self.failures += 1
-
-
 def expected_hist(sizes, nbins=20):
     h = np.zeros((nbins, 2))
     for s in sizes:
@@ -202,24 +192,24 @@ def expected_hist(sizes, nbins=20):
     return h
 
 
-def check_result(c, tag, res, tags, ref_label):
+def check_result(tag, res, tags, ref_label):
     ids = res["atoms"]["id"].astype(int)
     order = np.argsort(tags)
-    c.check(np.array_equal(ids, tags[order]), "%s: dump holds every atom" % tag)
+    testing.check(np.array_equal(ids, tags[order]), "%s: dump holds every atom" % tag)
     got = res["atoms"]["c_frag"].astype(int)
     want = ref_label[order]
-    c.check(np.array_equal(got, want), "%s: per-atom fragment ID = smallest tag of its body (exact; %d atoms differ)"
+    testing.check(np.array_equal(got, want), "%s: per-atom fragment ID = smallest tag of its body (exact; %d atoms differ)"
             % (tag, int(np.sum(got != want))))
     labels, sizes = np.unique(ref_label, return_counts=True)
-    c.check(res["count"] == len(labels), "%s: fragment count %g == %d" % (tag, res["count"], len(labels)))
-    c.check(res["largest"] == sizes.max(), "%s: largest fragment %g == %d" % (tag, res["largest"], sizes.max()))
+    testing.check(res["count"] == len(labels), "%s: fragment count %g == %d" % (tag, res["count"], len(labels)))
+    testing.check(res["largest"] == sizes.max(), "%s: largest fragment %g == %d" % (tag, res["largest"], sizes.max()))
     mean = len(ref_label) / float(len(labels))
-    c.check(abs(res["mean"] - mean) <= 1e-12 * mean, "%s: mean size %.12g == %.12g" % (tag, res["mean"], mean))
+    testing.check(abs(res["mean"] - mean) <= 1e-12 * mean, "%s: mean size %.12g == %.12g" % (tag, res["mean"], mean))
     big = labels[sizes == sizes.max()].min()
-    c.check(res["label"] == big, "%s: ID of the largest fragment %g == %d" % (tag, res["label"], big))
+    testing.check(res["label"] == big, "%s: ID of the largest fragment %g == %d" % (tag, res["label"], big))
     h = expected_hist(sizes)
     got_h = np.array([[hn, ha] for _, hn, ha in res["hist"]])
-    c.check(got_h.shape == h.shape and np.array_equal(got_h, h),
+    testing.check(got_h.shape == h.shape and np.array_equal(got_h, h),
             "%s: size histogram (log2 bins) exact: %s" % (tag, [(b + 1, int(n)) for b, (n, a) in enumerate(h) if n]))
 
 
@@ -231,7 +221,6 @@ def main():
     keep = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else None
     work = keep or tempfile.mkdtemp(prefix="test_fragments_")
     os.makedirs(work, exist_ok=True)
-    c = Checker()
     rng = np.random.RandomState(4)  # tag 1 lies outside the largest bodies
     results = {}
     try:
@@ -242,12 +231,12 @@ def main():
         ref = components(x, tags, GAP)
         # construction checks of the reference itself
         sizes = sorted(np.unique(ref, return_counts=True)[1].tolist())
-        c.check(sizes == [1, 1, 1, 4, 5, 6, 32], "bodies: reference components are the constructed bodies %s" % sizes)
+        testing.check(sizes == [1, 1, 1, 4, 5, 6, 32], "bodies: reference components are the constructed bodies %s" % sizes)
         a_atoms = body == 0
-        c.check(x[a_atoms, 0].min() < 0.0 < x[a_atoms, 0].max(), "bodies: block A spans the rank boundary x = 0")
+        testing.check(x[a_atoms, 0].min() < 0.0 < x[a_atoms, 0].max(), "bodies: block A spans the rank boundary x = 0")
         c_atoms = body == 2
-        c.check(x[c_atoms, 0].min() < -5.0 and x[c_atoms, 0].max() > 5.0, "bodies: chain C spans the periodic x seam")
-        text = INPUT_HEAD.format(data="bodies.data", gap=GAP, contact=liggghts_run.ice_contact())
+        testing.check(x[c_atoms, 0].min() < -5.0 and x[c_atoms, 0].max() > 5.0, "bodies: chain C spans the periodic x seam")
+        text = INPUT_HEAD.format(data="bodies.data", gap=GAP, contact=liggghts.ice_contact())
         text += "dump d all custom 1 bodies_{np}.dump id x y z c_frag f_bonds\ndump_modify d sort id\n"
         text += "dump v all custom/vtk 1 bodies_{np}_*.vtk id type x y z radius c_frag f_bonds\n"
         text += "run 0\n" + INPUT_REPORT.format(nbins=20)
@@ -255,10 +244,10 @@ def main():
             out = run(binary, work, "bodies_np%d" % np_, text.replace("{np}", str(np_)), np_)
             res = parse(out, os.path.join(work, "bodies_%d.dump" % np_))
             results[("bodies", np_)] = res
-            check_result(c, "bodies -np %d" % np_, res, tags, ref)
+            check_result("bodies -np %d" % np_, res, tags, ref)
             vtk = os.path.join(work, "bodies_%d_0.vtk" % np_)
             has = os.path.exists(vtk) and b"c_frag" in open(vtk, "rb").read()
-            c.check(has, "bodies -np %d: dump custom/vtk writes the c_frag field" % np_)
+            testing.check(has, "bodies -np %d: dump custom/vtk writes the c_frag field" % np_)
 
         # ---------------- case 'cut'
         xb = []
@@ -278,9 +267,9 @@ def main():
             xc[col >= first, 0] += 0.1
         ref_b = components(xc, tags_b, GAP)
         sizes_b = [int(np.sum(ref_b == l)) for l in sorted(set(ref_b), key=lambda l: xc[ref_b == l, 0].min())]
-        c.check(sizes_b == [12, 12, 16, 8], "cut: reference pieces along x are 12, 12, 16, 8 atoms: %s" % sizes_b)
-        c.check(xb[col == 5, 0].max() < 0.0 < xb[col == 6, 0].min(), "cut: the middle cut lies on the rank boundary x = 0")
-        text = INPUT_HEAD.format(data="cut.data", gap=GAP, contact=liggghts_run.ice_contact())
+        testing.check(sizes_b == [12, 12, 16, 8], "cut: reference pieces along x are 12, 12, 16, 8 atoms: %s" % sizes_b)
+        testing.check(xb[col == 5, 0].max() < 0.0 < xb[col == 6, 0].min(), "cut: the middle cut lies on the rank boundary x = 0")
+        text = INPUT_HEAD.format(data="cut.data", gap=GAP, contact=liggghts.ice_contact())
         text += "run 0\n"
         text += "variable nb0 equal f_bonds[1]\nprint \"BONDS0 ${nb0}\"\n"
         for first in (3, 6, 10):
@@ -296,22 +285,21 @@ def main():
             res = parse(out, os.path.join(work, "cut_%d.dump" % np_))
             nb0 = [float(l.split()[1]) for l in out.splitlines() if l.startswith("BONDS0")]
             results[("cut", np_)] = res
-            c.check(nb0 == [92.0], "cut -np %d: 92 bonds before the cut (%s)" % (np_, nb0))
-            c.check(res["broken"] == 12 and res["bonds"] == 80,
+            testing.check(nb0 == [92.0], "cut -np %d: 92 bonds before the cut (%s)" % (np_, nb0))
+            testing.check(res["broken"] == 12 and res["bonds"] == 80,
                     "cut -np %d: 12 bonds broken, 80 left (%g, %g)" % (np_, res["broken"], res["bonds"]))
-            check_result(c, "cut -np %d" % np_, res, tags_b, ref_b)
+            check_result("cut -np %d" % np_, res, tags_b, ref_b)
 
         # ---------------- -np 1 == -np 2
         for case in ("bodies", "cut"):
             a, b = results[(case, 1)], results[(case, 2)]
             same = all(a[k] == b[k] for k in ("count", "largest", "mean", "label")) and a["hist"] == b["hist"] \
                 and np.array_equal(a["atoms"]["c_frag"], b["atoms"]["c_frag"])
-            c.check(same, "%s: -np 1 and -np 2 give identical IDs, counts, sizes and histograms" % case)
+            testing.check(same, "%s: -np 1 and -np 2 give identical IDs, counts, sizes and histograms" % case)
     finally:
         if not keep:
             shutil.rmtree(work, ignore_errors=True)
-    print("%d failure(s)" % c.failures)
-    return 1 if c.failures else 0
+    testing.finish()
 
 
 if __name__ == "__main__":

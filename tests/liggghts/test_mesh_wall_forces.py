@@ -12,8 +12,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run as lr
+from icefoam import liggghts as lr
+from icefoam import testing
 
 binary = sys.argv[1]
 
@@ -57,7 +57,7 @@ print "LOAD $(f_plate[3]) ATOMS $(count(all))"
 wd, out = lr.run(binary, script, workdir=wd)
 load = float(out.split("LOAD")[-1].split()[0])
 natoms = int(out.split("ATOMS")[-1].split()[0])
-lr.check("plate load = weight of %d resting spheres" % natoms, -load, natoms * MASS * 9.81, 1e-6)
+testing.check_close("plate load = weight of %d resting spheres" % natoms, -load, natoms * MASS * 9.81, 1e-6)
 
 # a vertical plate at x = -1 moving +x at 1 m/s into a free row of spheres
 wd = __import__("tempfile").mkdtemp(prefix="ice_mesh_")
@@ -82,6 +82,6 @@ log = lr.read_table(os.path.join(wd, "push.txt"))
 momentum_gain = log[-1, 1] - log[0, 1]
 impulse_on_plate = log[:, 2].sum() * DT
 if momentum_gain <= 0:
-    lr.fail("the moving plate did not push the spheres")
-lr.check("impulse on the moving plate = -momentum gain of the spheres", -impulse_on_plate, momentum_gain, 1e-6)
-lr.finish()
+    testing.fail("the moving plate did not push the spheres")
+testing.check_close("impulse on the moving plate = -momentum gain of the spheres", -impulse_on_plate, momentum_gain, 1e-6)
+testing.finish()

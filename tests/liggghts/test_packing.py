@@ -1,13 +1,13 @@
 #!/usr/bin/python3
-"""scripts/make_level_ice: a 10 m x 10 m sheet of d = 0.75 m spheres, random (by
+"""scripts/make_level_ice.py: a 10 m x 10 m sheet of d = 0.75 m spheres, random (by
 LIGGGHTS) and hcp, checked independently of the generator's own code.
 
 usage: test_packing.py LIGGGHTS_ICE_BINARY REPO_ROOT [--layers N] [--keep DIR]
 
 Checks and tolerances (d = 0.75 m, N = 2 unless --layers):
   all packings
-    - one diameter d in every Atoms line (exact to 1e-12 d), density 900
-    - default vertical position: bottom of the sheet at -(900/1025) * thickness (1e-9 m)
+    - one diameter d in every Atoms line (exact to 1e-12 d), density rho_i
+    - default vertical position: bottom of the sheet at -(rho_i/rho_w) * thickness (1e-9 m)
     - the generator's printed count, packing fraction and coordination equal this
       script's own brute-force values (1e-9 relative): they are the same quantity
     - LIGGGHTS fix bond/parallel (gap 0.0075 m) on the written sheet creates exactly
@@ -49,25 +49,14 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pylib"))
-import liggghts_run  # noqa: E402
+from icefoam import liggghts, materials
+from icefoam import testing
 
 D = 0.75
 LX = LY = 10.0
-RHO_I, RHO_W = 900.0, 1025.0
+RHO_I, RHO_W = materials.DEFAULT["rho_ice"], materials.DEFAULT["rho_water"]   # make_level_ice.py's defaults
 GAP = 0.01 * D
 SQ23 = math.sqrt(2.0 / 3.0)
-
-
-class Checker(object):
-    def __init__(self):
-        self.failures = 0
-
-    def check(self, ok, what):
-        print("%s  %s" % ("PASS" if ok else "FAIL", what))
-        sys.stdout.flush()
-        if not ok:
-            self.failures += 1
 
 
 def read_atoms(path):
@@ -102,7 +91,7 @@ def neighbours(x, periodic=None):
 def make(repo, binary, work, name, *args):
     out = os.path.join(work, name + ".data")
     js = os.path.join(work, name + ".json")
-    cmd = [sys.executable, os.path.join(repo, "scripts", "make_level_ice"), "-o", out, "--json", js,
+    cmd = [sys.executable, os.path.join(repo, "scripts", "make_level_ice.py"), "-o", out, "--json", js,
            "--liggghts", binary, "--lx", str(LX), "--ly", str(LY), "--diameter", str(D)] + list(args)
     res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
                          timeout=1200)
@@ -130,7 +119,7 @@ hard_particles yes
 %stimestep 1e-5
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 3e6 shear_strength 3e6 gap %.10g
 run 0
-""" % (data, liggghts_run.ice_contact(), GAP))
+""" % (data, liggghts.ice_contact(), GAP))
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     res = subprocess.run([binary, "-in", inp, "-log", "none"], cwd=work, env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=300)
@@ -159,26 +148,26 @@ def hcp_sites(n_layers, lx, ly):
     return np.array(pts)
 
 
-def common_checks(c, tag, a, summary, binary, work, data, periodic=None):
+def common_checks(tag, a, summary, binary, work, data, periodic=None):
     x = a[:, 4:7]
     n = len(x)
-    c.check(np.all(np.abs(a[:, 2] - D) <= 1e-12 * D) and np.all(a[:, 3] == RHO_I),
+    testing.check(np.all(np.abs(a[:, 2] - D) <= 1e-12 * D) and np.all(a[:, 3] == RHO_I),
             "%s: all %d spheres have diameter %g and density %g" % (tag, n, D, RHO_I))
     zlo, zhi = x[:, 2].min() - D / 2, x[:, 2].max() + D / 2
     H = zhi - zlo
-    c.check(abs(zlo + RHO_I / RHO_W * H) <= 1e-9, "%s: bottom at %.6f = -(900/1025) * %.6f" % (tag, zlo, H))
+    testing.check(abs(zlo + RHO_I / RHO_W * H) <= 1e-9, "%s: bottom at %.6f = -(rho_i/rho_w) * %.6f" % (tag, zlo, H))
     g = neighbours(x, periodic)
     z = (g <= GAP).sum(axis=1)
     nb = int((g <= GAP).sum() // 2)
     lx, ly = summary["lx"], summary["ly"]
     phi = n * math.pi * D ** 3 / 6.0 / (lx * ly * H)
-    c.check(summary["particles"] == n and abs(summary["packing_fraction"] - phi) <= 1e-9 * phi
+    testing.check(summary["particles"] == n and abs(summary["packing_fraction"] - phi) <= 1e-9 * phi
             and abs(summary["mean_coordination"] - z.mean()) <= 1e-9 * max(1.0, z.mean()),
             "%s: generator's count %d, fraction %.6f, Z %.4f match this script's" %
             (tag, summary["particles"], summary["packing_fraction"], summary["mean_coordination"]))
     if periodic is None:
         created = bonds_by_liggghts(binary, work, data, tag.replace(" ", "_"))
-        c.check(created == nb, "%s: fix bond/parallel creates %s bonds, predicted N Z / 2 = %d (%.3f per particle)"
+        testing.check(created == nb, "%s: fix bond/parallel creates %s bonds, predicted N Z / 2 = %d (%.3f per particle)"
                 % (tag, created, nb, nb / float(n)))
     return x, g, z, H, phi
 
@@ -193,69 +182,67 @@ def main():
     keep = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else None
     work = keep or tempfile.mkdtemp(prefix="test_packing_")
     os.makedirs(work, exist_ok=True)
-    c = Checker()
     try:
         # ---------------------------------------------------------------- hcp, periodic, N = 1..4
         for n_l in (1, 2, 3, 4):
             tag = "hcp periodic N=%d" % n_l
             a, s, data = make(repo, binary, work, "hcp_periodic_%d" % n_l, "--packing", "hcp", "--layers",
                               str(n_l), "--sides", "periodic", "-q")
-            x, g, z, H, phi = common_checks(c, tag, a, s, binary, work, data, periodic=(s["lx"], s["ly"]))
+            x, g, z, H, phi = common_checks(tag, a, s, binary, work, data, periodic=(s["lx"], s["ly"]))
             H0 = D * (1.0 + (n_l - 1) * SQ23)
             phi0 = n_l * math.pi / (3.0 * math.sqrt(3.0)) / (1.0 + (n_l - 1) * SQ23)
-            c.check(abs(H - H0) <= 1e-9 * H0, "%s: thickness %.6f = d (1 + (N-1) sqrt(2/3)) = %.6f (N d = %.4f)"
+            testing.check(abs(H - H0) <= 1e-9 * H0, "%s: thickness %.6f = d (1 + (N-1) sqrt(2/3)) = %.6f (N d = %.4f)"
                     % (tag, H, H0, n_l * D))
-            c.check(abs(phi - phi0) <= 1e-9 * phi0, "%s: packing fraction %.6f = analytic %.6f" % (tag, phi, phi0))
-            c.check(g.min() >= -1e-9 * D, "%s: no overlap (smallest gap %.2e m)" % (tag, g.min()))
+            testing.check(abs(phi - phi0) <= 1e-9 * phi0, "%s: packing fraction %.6f = analytic %.6f" % (tag, phi, phi0))
+            testing.check(g.min() >= -1e-9 * D, "%s: no overlap (smallest gap %.2e m)" % (tag, g.min()))
             layer = np.round((x[:, 2] - x[:, 2].min()) / (SQ23 * D)).astype(int)
             want = np.where((layer == 0) | (layer == n_l - 1), 9, 12) if n_l > 1 else np.full(len(x), 6)
-            c.check(np.array_equal(z, want), "%s: every particle has Z = 9 (outer) / 12 (inner) / 6 (single layer)"
+            testing.check(np.array_equal(z, want), "%s: every particle has Z = 9 (outer) / 12 (inner) / 6 (single layer)"
                     % tag)
-            c.check(z.mean() == 12.0 - 6.0 / n_l, "%s: mean Z %.4f = 12 - 6/N = %.4f" % (tag, z.mean(), 12.0 - 6.0 / n_l))
+            testing.check(z.mean() == 12.0 - 6.0 / n_l, "%s: mean Z %.4f = 12 - 6/N = %.4f" % (tag, z.mean(), 12.0 - 6.0 / n_l))
 
         # ---------------------------------------------------------------- hcp, walled
         tag = "hcp walled N=%d" % layers
         a, s, data = make(repo, binary, work, "hcp_walled", "--packing", "hcp", "--layers", str(layers))
-        x, g, z, H, phi = common_checks(c, tag, a, s, binary, work, data)
+        x, g, z, H, phi = common_checks(tag, a, s, binary, work, data)
         sites = hcp_sites(layers, LX, LY)
         x0 = x.copy()
         x0[:, 2] -= x0[:, 2].min() - D / 2.0
         key = lambda p: np.lexsort((p[:, 2], p[:, 1], p[:, 0]))
         same = len(sites) == len(x0) and np.allclose(x0[key(x0)], sites[key(sites)], atol=1e-9, rtol=0)
-        c.check(same, "%s: %d spheres at exactly the %d lattice sites inside the rectangle" % (tag, len(x0), len(sites)))
+        testing.check(same, "%s: %d spheres at exactly the %d lattice sites inside the rectangle" % (tag, len(x0), len(sites)))
         phi0 = len(sites) * math.pi * D ** 3 / 6.0 / (LX * LY * D * (1.0 + (layers - 1) * SQ23))
-        c.check(abs(phi - phi0) <= 1e-12 * phi0, "%s: packing fraction %.6f = analytic %.6f (infinite slab %.6f)"
+        testing.check(abs(phi - phi0) <= 1e-12 * phi0, "%s: packing fraction %.6f = analytic %.6f (infinite slab %.6f)"
                 % (tag, phi, phi0, layers * math.pi / (3.0 * math.sqrt(3.0)) / (1.0 + (layers - 1) * SQ23)))
         inner = (x0[:, 0] > 1.5 * D + D / 2) & (x0[:, 0] < LX - 1.5 * D - D / 2) & \
                 (x0[:, 1] > 1.5 * D + D / 2) & (x0[:, 1] < LY - 1.5 * D - D / 2)
         layer = np.round((x0[:, 2] - D / 2.0) / (SQ23 * D)).astype(int)
         want = np.where((layer == 0) | (layer == layers - 1), 9, 12) if layers > 1 else np.full(len(x0), 6)
-        c.check(inner.sum() > 0 and np.array_equal(z[inner], want[inner]),
+        testing.check(inner.sum() > 0 and np.array_equal(z[inner], want[inner]),
                 "%s: %d interior particles have the slab coordination; whole-sheet mean Z %.4f (slab %.4f)"
                 % (tag, inner.sum(), z.mean(), 12.0 - 6.0 / layers))
 
         # ---------------------------------------------------------------- random, walled
         tag = "random walled N=%d" % layers
         a, s, data = make(repo, binary, work, "random", "--packing", "random", "--layers", str(layers), "--seed", "3")
-        x, g, z, H, phi = common_checks(c, tag, a, s, binary, work, data)
-        c.check(abs(H - layers * D) <= 0.01 * D, "%s: thickness %.4f m within 0.01 d of N d = %.4f m"
+        x, g, z, H, phi = common_checks(tag, a, s, binary, work, data)
+        testing.check(abs(H - layers * D) <= 0.01 * D, "%s: thickness %.4f m within 0.01 d of N d = %.4f m"
                 % (tag, H, layers * D))
-        c.check(-g.min() <= 0.005 * D + 1e-6 * D, "%s: largest overlap %.2e m = %.4f d <= 0.005 d"
+        testing.check(-g.min() <= 0.005 * D + 1e-6 * D, "%s: largest overlap %.2e m = %.4f d <= 0.005 d"
                 % (tag, max(0.0, -g.min()), max(0.0, -g.min()) / D))
         lo, hi = x[:, :2].min(axis=0), x[:, :2].max(axis=0)
-        c.check(np.all(lo >= D / 2 - 0.005 * D) and hi[0] <= LX - D / 2 + 0.005 * D and hi[1] <= LY - D / 2 + 0.005 * D,
+        testing.check(np.all(lo >= D / 2 - 0.005 * D) and hi[0] <= LX - D / 2 + 0.005 * D and hi[1] <= LY - D / 2 + 0.005 * D,
                 "%s: every sphere inside the %g x %g m rectangle (0.005 d)" % (tag, LX, LY))
-        c.check(0.52 <= phi <= 0.64, "%s: packing fraction %.4f in [0.52, 0.64] (%d particles, %d rounds)"
+        testing.check(0.52 <= phi <= 0.64, "%s: packing fraction %.4f in [0.52, 0.64] (%d particles, %d rounds)"
                 % (tag, phi, len(x), len(s.get("rounds", []))))
         rattlers = int(np.sum(z == 0))
-        c.check(z.mean() >= 4.0 and rattlers <= 0.02 * len(x),
+        testing.check(z.mean() >= 4.0 and rattlers <= 0.02 * len(x),
                 "%s: mean Z %.3f >= 4, %d particles (%.1f %%) without a neighbour <= 2 %%; %.3f bonds per particle"
                 % (tag, z.mean(), rattlers, 100.0 * rattlers / len(x), 0.5 * z.mean()))
     finally:
         if not keep:
             shutil.rmtree(work, ignore_errors=True)
-    print("%d failure(s)" % c.failures)
-    return 1 if c.failures else 0
+    testing.finish()
 
 
 if __name__ == "__main__":

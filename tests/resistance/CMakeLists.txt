@@ -1,2 +1,4 @@
-add_test(NAME resistance.lindqvist
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lindqvist.py ${CMAKE_SOURCE_DIR})
+add_test(NAME resistance.lindqvist.limits
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lindqvist.py)
+
+icefoam_test_environment()

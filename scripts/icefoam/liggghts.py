@@ -1,0 +1,118 @@
+"""Running liggghts-ice on a generated input script and reading what it writes: text
+dumps, 'fix print' tables and the particle VTK dumps of 'dump custom/vtk'."""
+import glob
+import os
+import re
+import subprocess
+import tempfile
+
+import numpy as np
+
+from . import paths
+
+# A granular SI box; the ice contact model follows it.
+PREAMBLE = """units si
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+processors {procs}
+region box block {box} units box
+create_box 1 box
+neighbor 0.1 bin
+neigh_modify delay 0
+hard_particles yes
+"""
+
+MPI_ENV = dict(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+class RunError(RuntimeError):
+    """liggghts-ice failed, or succeeded where it was expected to fail."""
+
+
+def ice_contact(restitution=None):
+    """The LIGGGHTS lines of the paper's contact model (cases/common/DEM/in.ice_contact
+    with cases/common/materials.in), optionally with another restitution."""
+    lines = "variable ice_restitution index %r\n" % restitution if restitution is not None else ""
+    return lines + "include %s\ninclude %s\n" % (paths.MATERIALS, os.path.join(paths.COMMON_DEM, "in.ice_contact"))
+
+
+def preamble(box, procs="* * *", restitution=None):
+    return PREAMBLE.format(box=" ".join(str(b) for b in box), procs=procs) + ice_contact(restitution)
+
+
+def run(binary, script, nprocs=1, workdir=None, expect_fail=False, timeout=600):
+    """Runs the input script; returns (workdir, screen output). Raises RunError."""
+    workdir = workdir or tempfile.mkdtemp(prefix="ice_test_")
+    with open(os.path.join(workdir, "in.test"), "w") as f:
+        f.write(script)
+    cmd = ["mpirun", "-np", str(nprocs), os.path.abspath(binary), "-in", "in.test", "-log", "log.test"]
+    env = dict(os.environ, **MPI_ENV)
+    p = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, timeout=timeout)
+    out = (p.stdout + p.stderr).decode(errors="replace")
+    if expect_fail:
+        if p.returncode == 0 and "ERROR" not in out:
+            raise RunError("expected an error, but the run succeeded:\n" + out[-2000:])
+    elif p.returncode != 0 or "ERROR" in out:
+        raise RunError("liggghts-ice failed (%s, rc %d) in %s:\n%s" % (" ".join(cmd), p.returncode, workdir, out[-3000:]))
+    return workdir, out
+
+
+def read_dump(path):
+    """Reads a text 'dump custom' file: list of (step, {column: array sorted by id})."""
+    frames = []
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            cols = lines[i + 8].split()[2:]
+            data = np.array([[float(v) for v in l.split()] for l in lines[i + 9:i + 9 + n]]).reshape(n, len(cols))
+            data = data[np.argsort(data[:, cols.index("id")])]
+            frames.append((step, {c: data[:, k] for k, c in enumerate(cols)}))
+            i += 9 + n
+        else:
+            i += 1
+    return frames
+
+
+def read_table(path):
+    """Reads whitespace columns written by 'fix print' (lines starting with # skipped)."""
+    return np.loadtxt(path, comments="#", ndmin=2)
+
+
+def read_vtk(path):
+    """A particle dump of 'dump custom/vtk' (legacy ASCII POLYDATA: POINTS, then
+    POINT_DATA with a FIELD of named arrays): {'x': (n, 3) positions, name: (n,) or
+    (n, k) array for every field array}."""
+    tokens = open(path).read().split()
+    out = {}
+    i = tokens.index("POINTS")
+    n = int(tokens[i + 1])
+    out["x"] = np.array(tokens[i + 3:i + 3 + 3 * n], dtype=float).reshape(n, 3)
+    i = tokens.index("FIELD", i)
+    arrays = int(tokens[i + 2])
+    i += 3
+    for _ in range(arrays):
+        name, width, count = tokens[i], int(tokens[i + 1]), int(tokens[i + 2])
+        if count != n:
+            raise ValueError("%s: array %s has %d tuples for %d points" % (path, name, count, n))
+        values = np.array(tokens[i + 4:i + 4 + width * n], dtype=float)
+        out[name] = values.reshape(n, width) if width > 1 else values
+        i += 4 + width * n
+    return out
+
+
+def vtk_series(folder, prefix="ice_"):
+    """[(step, path)] of the dumps prefix<step>.vtk in folder, by step."""
+    found = []
+    for path in glob.glob(os.path.join(folder, prefix + "*.vtk")):
+        m = re.fullmatch(re.escape(prefix) + r"(\d+)\.vtk", os.path.basename(path))
+        if m:
+            found.append((int(m.group(1)), path))
+    return sorted(found)

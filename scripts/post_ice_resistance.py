@@ -1,0 +1,24 @@
+#!/usr/bin/python3
+"""Ice resistance of a ship-in-ice run: reads DEM/post/resistance.txt and reports the
+mean and maximum ice resistance over the window from the whole bow in the ice to the
+stem one characteristic length from the far edge, beside Lindqvist's formula and the
+paper's values; how far the damage spread; the crack sequence. Writes
+post/resistance.png, post/ice_snapshots.png and post/summary.json
+(scripts/icefoam/ice_resistance.py).
+
+Usage: post_ice_resistance.py CASE/DEM [--var NAME VALUE]..."""
+import argparse
+
+from icefoam import ice_resistance
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dem")
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    args = parser.parse_args()
+    ice_resistance.post_process(args.dem, [tuple(v) for v in args.var])
+
+
+if __name__ == "__main__":
+    main()
