@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ice_coupling/fluid_field.h"
 
 #include <cmath>

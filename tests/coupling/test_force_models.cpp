@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Unit tests of the one-way fluid force models (coupling/, library ice_coupling).
 // Each expectation compares a model with independent physics (exact geometry,
 // a surface integral of the hydrostatic pressure, an analytic solution of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fluid field sources for the one-way fluid -> ice coupling.
 //
 // A FluidField answers one question: what does the water look like at a point?

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fluid force models on one spherical ice particle (one-way coupling: the
 // fluid acts on the particle, nothing flows back). Pure functions of the
 // particle state and a FluidSample, written once and used by every fidelity
