@@ -39,8 +39,9 @@ Description
     them (the __restrict__ loop macros assume no aliasing). On skewed cells
     the y and z components come out wrong, by an amount that depends on the
     cell order: serial and decomposed runs, or the same mesh renumbered, then
-    part next to the hull (docs/cfd.md). Here the product is formed into new
-    storage. tests/cfd/reconstructCheck checks both against a uniform field.
+    part next to the hull (docs/validation/hull_cfd_serial_vs_parallel.md).
+    Here the product is formed into new storage. tests/cfd/reconstructCheck
+    checks both against a uniform field.
 \*---------------------------------------------------------------------------*/
 
 #ifndef reconstructFlux_H
