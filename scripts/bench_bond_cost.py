@@ -2,7 +2,7 @@
 """Cost of fix bond/parallel: a two-layer sheet of 0.75 m spheres (paper properties,
 about 10^4 particles) at rest, run with bonds and with Hertz contacts only, in the
 same invocation; reports particle-steps per second and their ratio. Packing: HCP
-(4.4 bonds per particle) or the paper's random packing made by scripts/make_level_ice
+(4.4 bonds per particle) or the paper's random packing made by scripts/make_level_ice.py
 (2.9 bonds per particle, the sheet the ship cases use).
 On a shared machine use --repeat N: each run is made N times (alternating Hertz-only
 and bonded) and the fastest of each is kept.

@@ -2,7 +2,7 @@
 """Flexural strength of a bonded ice beam against the bond strength (issue 3).
 
 For each packing (random, hcp) and layer count N, a bar is cut from level ice
-with scripts/make_level_ice (default 12 m long, 2 m wide, N layers of 0.75 m
+with scripts/make_level_ice.py (default 12 m long, 2 m wide, N layers of 0.75 m
 spheres, free side faces), bonded with fix bond/parallel (the paper's bond:
 E = 1 GPa, k_n/k_s = 2.5, sigma_t = tau_s = 3 MPa, gap 0.0075 m) and broken in
 three-point bending, no gravity, no water:
@@ -46,7 +46,7 @@ b = the period, default 3 m; hcp rounds it to 2.598 m): the plate's value,
 without the edge spheres' missing bonds.
 
 Prints markdown tables (and puts them into --out, between the markers if the
-file has them). Results of one run: docs/flexural_strength.md."""
+file has them). Results of one run: docs/validation/flexural_strength.md."""
 import argparse
 import json
 import math
@@ -377,7 +377,7 @@ def main():
                               geom, packing, layers, r["seed"], r["F_max"], r["sigma_f"], r["ratio"], r["F_peak"],
                               r["E_eff"], r["t_fail_over_T1"], r["run_seconds"], r["workdir"]), file=sys.stderr)
     text = "%s\n\n%s\n\n%s\n\n%s\n" % (
-        "Command: `scripts/benchmarks/flexural_strength.py --layers %s --packing %s --geometry %s --seeds %s "
+        "Command: `scripts/bench_flexural_strength.py --layers %s --packing %s --geometry %s --seeds %s "
         "--width %g --speed %g --dt %g --bond-damping %g --bond-strength %g`" % (
             " ".join(map(str, args.layers)), " ".join(args.packing), " ".join(args.geometry),
             " ".join(map(str, args.seeds)), args.width, args.speed, args.dt, args.bond_damping, args.bond_strength),

@@ -5,7 +5,7 @@
 
 Meshes the make_hull hull twice (mesh_hull, and mesh_hull --double-body: the same cells
 below z = 0), runs the transient (run_hull --ramp 30 --end 40 --max-co 0.5, 40 s = the plateau
-at 5 kn on h = 2 m, docs/cfd.md) and the steady double body, each serially and on 2 ranks,
+at 5 kn on h = 2 m, docs/reference/hull_cfd.md) and the steady double body, each serially and on 2 ranks,
 and prints a table: wall time, cell-steps per s, R (pressure, viscous) of the steady run
 against the transient's mean over its last 5 s, and the near-surface velocity of the two
 fields in the ship frame (|U_steady - U_transient| / V, rms over the water cells within 60 m

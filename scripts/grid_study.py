@@ -21,7 +21,7 @@ ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDe
 ap.add_argument("--stl", required=True)
 ap.add_argument("--sizes", type=float, nargs="+", required=True, help="basic cell sizes h [m], 3 or more")
 ap.add_argument("--speed-kn", type=float, default=5.0)
-ap.add_argument("--ramp", type=float, default=30.0, help="ramp from rest [s] (default 30: a 10 s ramp leaves a slow swing past 60 s, docs/cfd.md)")
+ap.add_argument("--ramp", type=float, default=30.0, help="ramp from rest [s] (default 30: a 10 s ramp leaves a slow swing past 60 s, docs/reference/hull_cfd.md)")
 ap.add_argument("--end", type=float, default=100.0, help="end time [s] (default 100)")
 ap.add_argument("--window", type=float, default=None)
 ap.add_argument("--np", type=int, default=1)

@@ -5,7 +5,7 @@ straight stem, a flared bow, a parallel middle body and a tapering transom stern
 
 Coordinates: x forward (bow at the largest x), y to port, z up; z = 0 is the
 design waterline (keel at z = -T); the stem meets the waterline at x = 0 and the
-ship lies at x < 0.  Geometry and angle definitions: docs/hull.md.
+ship lies at x < 0.  Geometry and angle definitions: docs/reference/hull.md.
 
 The STL is read back, checked (closed, every edge shared by two oppositely
 oriented triangles, positive signed volume) and measured from its triangles

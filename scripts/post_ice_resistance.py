@@ -4,9 +4,10 @@ mean and maximum ice resistance over the window from the whole bow in the ice to
 stem one characteristic length from the far edge, beside Lindqvist's formula and the
 paper's values; how far the damage spread; the crack sequence. Writes
 post/resistance.png, post/ice_snapshots.png and post/summary.json
-(scripts/icefoam/ice_resistance.py).
+(scripts/icefoam/ice_resistance.py). The run's inputs come from its own record,
+post/run.json.
 
-Usage: post_ice_resistance.py CASE/DEM [--var NAME VALUE]..."""
+Usage: post_ice_resistance.py CASE/DEM"""
 import argparse
 
 from icefoam import ice_resistance
@@ -15,9 +16,8 @@ from icefoam import ice_resistance
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dem")
-    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     args = parser.parse_args()
-    ice_resistance.post_process(args.dem, [tuple(v) for v in args.var])
+    ice_resistance.post_process(args.dem)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@ main dimensions and the three bow angles back from the triangles alone.
 /usr/bin/python3 + numpy only.  Coordinates (metres): x forward (bow at the
 largest x), y to port, z up; z = 0 is the design waterline (keel at z = -T);
 the stem meets the waterline at x = 0, the ship lies at x < 0 (the raked stem
-above the waterline reaches x > 0).  See docs/hull.md for the geometry and the
+above the waterline reaches x > 0).  See docs/reference/hull.md for the geometry and the
 angle definitions.
 
 Triangles are numpy arrays of shape (n, 3, 3): triangle, corner, xyz; corners

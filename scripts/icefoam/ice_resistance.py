@@ -2,26 +2,26 @@
 over a window that opens when the whole bow is in the ice and closes when the stem
 comes within one characteristic length of the sheet's far edge, beside Lindqvist's
 formula; how far the damage spread; the crack sequence from the particle dumps; the
-plots post/resistance.png and post/ice_snapshots.png; post/summary.json."""
+plots post/resistance.png and post/ice_snapshots.png; post/summary.json. The inputs are
+the run's own record, post/run.json (icefoam.ship_run), and what LIGGGHTS wrote."""
 import json
 import math
 import os
 
 import numpy as np
 
-from . import case, lindqvist, liggghts, materials
+from . import case, lindqvist, liggghts
 
 BATCHES = 5    # batch means for the standard error of the mean
 PIECE = 10     # a piece cut out of the sheet has at least PIECE particles
 
 
-def averaging_window(params, hull, ice, mat):
+def averaging_window(params, speed, hull, ice, mat):
     """Times (s) of first contact, of the whole bow in the ice (the shoulder, raked
     parallel to the stem, has passed the ice edge at the bottom of the sheet: the stem
     has travelled start_gap + bow_length + |z_bottom| / tan(stem angle)) and of the stem
     one characteristic length l_c from the far edge (where the ice ahead of the bow no
     longer deflects as in an endless sheet); and l_c."""
-    speed = case.ship_speed(params)
     gap = case.number(params, "start_gap")
     l_c = lindqvist.characteristic_length(ice["thickness"], mat["flexural_modulus"], mat["flexural_poisson"],
                                           mat["rho_water"], mat["gravity"])
@@ -82,15 +82,22 @@ def damage_extent(post, half_width, length, diameter):
             "damaged_next_to_tethered_edges_fraction": float(near_edge.mean())}, damaged
 
 
-def crack_sequence(post, params):
+def stem_at(when, t, stem_x):
+    """The stem's x at time when, from the run's samples (t, stem_x): linear between them,
+    and beyond them along the first or last interval (the stem moves at constant speed)."""
+    if when < t[0] or when > t[-1]:
+        k = 0 if when < t[0] else -2
+        return float(stem_x[k] + (when - t[k]) * (stem_x[k + 1] - stem_x[k]) / (t[k + 1] - t[k]))
+    return float(np.interp(when, t, stem_x))
+
+
+def crack_sequence(post, dt, t, stem_x):
     """Per particle dump: damaged particles (fewer bonds than at the start), how far
     ahead of the stem and abeam the damage reaches, and the pieces cut out of the sheet
     (fragments of at least PIECE particles besides the sheet itself). Radial cracks
-    lengthen the damage without cutting pieces; circumferential cracks cut them.
+    lengthen the damage without cutting pieces; circumferential cracks cut them. The stem
+    position at a dump is the run's own (resistance.txt's stem_x at times t).
     Returns (rows, snapshots for the top views, bonds per particle at the start)."""
-    speed = case.ship_speed(params)
-    gap = case.number(params, "start_gap")
-    dt = case.number(params, "dt")
     dumps = liggghts.vtk_series(post)
     rows, snapshots, bonds0 = [], [], None
     if not dumps:
@@ -104,7 +111,7 @@ def crack_sequence(post, params):
         damaged_now = d["f_bonds"][order] < bonds0
         _, sizes = np.unique(d["c_fragments"], return_counts=True)
         sizes = np.sort(sizes)[::-1]
-        stem = -gap + speed * step * dt
+        stem = stem_at(step * dt, t, stem_x)
         rows.append({"t": step * dt, "stem_x": stem, "damaged": int(damaged_now.sum()),
                      "pieces": int((sizes[1:] >= PIECE).sum()), "largest_piece": int(sizes[1]) if len(sizes) > 1 else 0,
                      "damage_ahead_of_stem_m": float(x0[damaged_now, 0].max() - stem) if damaged_now.any() else 0.0,
@@ -113,11 +120,20 @@ def crack_sequence(post, params):
     return rows, snapshots, bonds0
 
 
-def summarize(dem, overrides=()):
+def read_run_record(dem):
+    path = os.path.join(dem, "post", "run.json")
+    if not os.path.isfile(path):
+        raise SystemExit("post_ice_resistance: %s not found: run the case with scripts/run_ship_case.py "
+                         "(it records the run's inputs there)" % path)
+    with open(path) as f:
+        return json.load(f)
+
+
+def summarize(dem):
     """The summary of the run in the case's DEM folder (see the module's doc); also
     returns what the plots need."""
-    params = case.read_params(dem, overrides)
-    mat = materials.load(overrides)
+    run = read_run_record(dem)
+    params, mat, speed = run["parameters"], run["materials"], run["ship_speed_m_s"]
     with open(os.path.join(dem, "hull.json")) as f:
         hull = json.load(f)["parameters"]
     with open(os.path.join(dem, "ice.json")) as f:
@@ -127,9 +143,9 @@ def summarize(dem, overrides=()):
     if not os.path.isfile(path):
         raise SystemExit("post_ice_resistance: %s not found: run the case first" % path)
     data = np.loadtxt(path, comments="#", ndmin=2)
-    t, resistance = data[:, 0], -data[:, 2]
+    t, stem_x, resistance = data[:, 0], data[:, 1], -data[:, 2]
 
-    t_contact, t_bow_in, t_far_edge, l_c = averaging_window(params, hull, ice, mat)
+    t_contact, t_bow_in, t_far_edge, l_c = averaging_window(params, speed, hull, ice, mat)
     summary = {"speed_kn": float(params["speed_kn"]), "thickness_m": ice["thickness"],
                "particles": ice["particles"], "t_first_contact_s": t_contact, "t_bow_in_s": t_bow_in,
                "characteristic_length_m": l_c, "t_far_edge_s": t_far_edge,
@@ -141,7 +157,7 @@ def summarize(dem, overrides=()):
     extent, _ = damage_extent(post, 0.5 * case.number(params, "sheet_width"), case.number(params, "sheet_length"),
                               case.number(params, "diameter"))
     summary.update((k, v) for k, v in extent.items() if k != "damaged_next_to_tethered_edges_fraction")
-    rows, snapshots, bonds0 = crack_sequence(post, params)
+    rows, snapshots, bonds0 = crack_sequence(post, case.number(params, "dt"), t, stem_x)
     if rows:
         broken = data[:, 6] > 0
         t_break = float(t[broken][0]) if broken.any() else None
@@ -149,12 +165,13 @@ def summarize(dem, overrides=()):
         summary["crack_sequence"] = {"t_first_bond_broken_s": t_break, "t_first_piece_s": t_piece,
                                      "piece_min_particles": PIECE, "dumps": rows}
     summary["lindqvist_N"] = lindqvist.resistance(hull["length"], hull["breadth"], hull["draught"], hull["stem_angle"],
-                                                  hull["waterline_angle"], ice["thickness"], case.ship_speed(params),
+                                                  hull["waterline_angle"], ice["thickness"], speed,
                                                   youngs_modulus=mat["flexural_modulus"],
                                                   poisson=mat["flexural_poisson"], rho_ice=mat["rho_ice"],
                                                   rho_water=mat["rho_water"], friction=mat["ice_friction"],
                                                   g=mat["gravity"])["total"]
-    plot_data = dict(t=t, resistance=resistance, after=after, snapshots=snapshots, bonds0=bonds0,
+    summary["inputs"] = {"run": run, "hull": hull, "ice": ice}
+    plot_data = dict(t=t, stem_x=stem_x, resistance=resistance, after=after, snapshots=snapshots, bonds0=bonds0,
                      extent=extent, params=params)
     return summary, plot_data
 
@@ -233,7 +250,7 @@ def plot_snapshots(path, summary, plot_data):
     import matplotlib.pyplot as plt
     params, snapshots, bonds0 = plot_data["params"], plot_data["snapshots"], plot_data["bonds0"]
     rows = summary["crack_sequence"]["dumps"]
-    speed, gap = case.ship_speed(params), case.number(params, "start_gap")
+    gap = case.number(params, "start_gap")
     length, half_width = case.number(params, "sheet_length"), 0.5 * case.number(params, "sheet_width")
     times = [r["t"] for r in rows]
     wanted = [summary["crack_sequence"]["t_first_bond_broken_s"], summary["crack_sequence"]["t_first_piece_s"],
@@ -258,7 +275,7 @@ def plot_snapshots(path, summary, plot_data):
         ax.scatter(d["x"][crack, 0], d["x"][crack, 1], s=1.5, c="red", lw=0)
         ax.scatter(d["x"][piece, 0], d["x"][piece, 1], s=1.5, c=inverse[piece] % 20, cmap="tab20", lw=0)
         ax.scatter(d["x"][loose, 0], d["x"][loose, 1], s=1.5, c="k", lw=0)
-        ax.axvline(-gap + speed * when, color="k", ls="--", lw=0.6)
+        ax.axvline(rows[k]["stem_x"], color="k", ls="--", lw=0.6)
         ax.set_aspect("equal")
         ax.set_xlim(-gap - 5, length + 5)
         ax.set_ylim(-half_width - 5, half_width + 5)
@@ -270,9 +287,9 @@ def plot_snapshots(path, summary, plot_data):
     plt.close(fig)
 
 
-def post_process(dem, overrides=()):
+def post_process(dem):
     """Summarizes the run, writes post/summary.json and the plots, prints the report."""
-    summary, plot_data = summarize(dem, overrides)
+    summary, plot_data = summarize(dem)
     post = os.path.join(dem, "post")
     for line in report(summary, plot_data["extent"], 0.5 * case.number(plot_data["params"], "sheet_width")):
         print(line)

@@ -10,7 +10,7 @@ import subprocess
 import sys
 import time
 
-from . import case, ice_resistance, paths
+from . import case, ice_resistance, materials, paths
 
 REQUIRED = ("speed_kn", "diameter", "layers", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
 
@@ -37,11 +37,35 @@ def case_box(params, hull):
             -half, half, -hull["draught"] - 5.0, hull["depth"] - hull["draught"] + 5.0]
 
 
+def commit():
+    """The repository's commit (with '+changes' if the work tree differs), or 'unknown'."""
+    def git(*args):
+        p = subprocess.run(["git", "-C", paths.ROOT] + list(args), capture_output=True, text=True)
+        return p.stdout.strip() if p.returncode == 0 else ""
+    head = git("rev-parse", "--short=12", "HEAD")
+    return (head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")) if head else "unknown"
+
+
+def record_inputs(dem, params, overrides, np_):
+    """Writes DEM/post/run.json: every input of the run and what the runner derives from
+    them (the ship speed in m/s, which LIGGGHTS receives as ship_speed), so that the
+    post-processing reads the run's own inputs."""
+    record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
+              "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
+              "commit": commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    os.makedirs(os.path.join(dem, "post"), exist_ok=True)
+    with open(os.path.join(dem, "post", "run.json"), "w") as f:
+        json.dump(record, f, indent=1)
+    return record
+
+
 def run(case_dir, np_=2, overrides=(), post_only=False):
     dem = os.path.join(os.path.abspath(case_dir), "DEM")
     script = os.path.join(dem, "in.liggghts")
     if not os.path.isfile(script):
         sys.exit("run_ship_case: %s not found (a case folder holds DEM/in.liggghts)" % script)
+    if post_only and overrides:
+        sys.exit("run_ship_case: --post-only reads the run's inputs from DEM/post/run.json; --var cannot change them")
     params = case.read_params(dem, overrides)
     missing = [k for k in REQUIRED if k not in params]
     if missing:
@@ -62,8 +86,10 @@ def run(case_dir, np_=2, overrides=(), post_only=False):
                                  "--liggghts", paths.LIGGGHTS_ICE, "--box"]
               + ["%g" % b for b in case_box(params, hull)] + ["--json", "ice.json"]
               + (["--tile", "20"] if params["packing"] == "random" and min(L, W) > 30 else []), "log.ice")
+        record = record_inputs(dem, params, overrides, np_)
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE,
-               "-in", "in.liggghts", "-log", "log.liggghts", "-var", "common", paths.COMMON_DEM]
+               "-in", "in.liggghts", "-log", "log.liggghts", "-var", "common", paths.COMMON_DEM,
+               "-var", "ship_speed", repr(record["ship_speed_m_s"])]
         for name, value in overrides:
             cmd += ["-var", name, value]
         print("run_ship_case: DEM run (%s) ..." % " ".join(cmd[3:]), flush=True)
@@ -72,4 +98,4 @@ def run(case_dir, np_=2, overrides=(), post_only=False):
         if p.returncode != 0:
             sys.exit("run_ship_case: LIGGGHTS failed (exit %d); log: %s" % (p.returncode, os.path.join(dem, "log.liggghts")))
         print("run_ship_case: DEM run done (%.0f s wall on %d ranks)" % (time.time() - start, np_), flush=True)
-    return ice_resistance.post_process(dem, overrides)
+    return ice_resistance.post_process(dem)

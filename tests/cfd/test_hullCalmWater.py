@@ -2,7 +2,7 @@
 """Hull in calm water: scripts/mesh_hull.py + cases/common/CFD/hullCalmWater + iceInterFoam.
 
 Coarse mesh (h = 4 m, about 5e3 cells, half domain); bounds and measured values in
-docs/cfd.md:
+docs/reference/hull_cfd.md:
   0. mesh_hull refuses an open STL, a hull that does not cross the waterline, a
      domain that does not fit the hull and a double body without the pinned waterline
      (exit 2, message);
@@ -40,7 +40,7 @@ REST_T = 10.0                # s, hull at rest
 SPEED_KN, RAMP, END, WINDOW = 5.0, 5.0, 15.0, 5.0   # moving run; mean over the last WINDOW s
 RHO, G = materials.DEFAULT["rho_water"], materials.DEFAULT["gravity"]
 
-# Tolerances (make_hull hull, h = 4 m; measured values in docs/cfd.md, "Measured"):
+# Tolerances (make_hull hull, h = 4 m; measured values in docs/reference/hull_cfd.md, "Measured"):
 # At rest the calm water is an exact discrete equilibrium once no cell straddles z = 0
 # (mesh_hull pins the snapped waterline points, scripts/pin_waterline.py), snGrad(rho) is
 # uncorrected and the time step stays below ~0.5 sqrt(h/g) (run_hull's default 0.4 sqrt(h/g)):
@@ -98,7 +98,7 @@ def main():
         write_stl(tris[:-3], os.path.join(work, "open.stl"))
         write_stl([[(p[0], p[1], p[2] - 50) for p in t] for t in tris], os.path.join(work, "sunk.stl"))
         for name, args, expect in (
-                ("open STL", ["--stl", os.path.join(work, "open.stl")], "not closed"),
+                ("open STL", ["--stl", os.path.join(work, "open.stl")], "open edges"),
                 ("hull below the waterline", ["--stl", os.path.join(work, "sunk.stl")], "waterline"),
                 ("domain too short ahead", ["--stl", stl, "--upstream", "0.05"], "does not fit"),
                 ("a double body without the pinned waterline", ["--stl", stl, "--double-body", "--no-pin"],

@@ -7,6 +7,13 @@ target_link_libraries(test_coupling_force_models PRIVATE ice_coupling GTest::gte
 gtest_discover_tests(test_coupling_force_models TEST_PREFIX "coupling." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS "coupling;unit" TIMEOUT 30)
 
+# the submerged volume in C++ against its Python copy (icefoam.ice_sheet)
+add_executable(cap_volume_values cap_volume_values.cpp)
+target_link_libraries(cap_volume_values PRIVATE ice_coupling)
+add_test(NAME coupling.cap_volume.cpp_matches_python
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cap_volume_python.py $<TARGET_FILE:cap_volume_values>)
+set_tests_properties(coupling.cap_volume.cpp_matches_python PROPERTIES LABELS "coupling;unit" TIMEOUT 30)
+
 # Debian's python3 (numpy etc.) lives in /usr/bin; the script itself needs only the standard library.
 find_program(ICE_COUPLING_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT ICE_COUPLING_PYTHON)

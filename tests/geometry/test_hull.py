@@ -37,7 +37,7 @@ MAKE_HULL = os.path.join(paths.SCRIPTS, "make_hull.py")
 
 
 def continuum_volume(p):
-    """Displaced volume of the construction itself (docs/hull.md), integrated by hand:
+    """Displaced volume of the construction itself (docs/reference/hull.md), integrated by hand:
     bow waterplane area B Lb (1/2 + a/12) at every height, middle body B (x_shoulder(z) - x_stern),
     stern of vertical sides y = (B/2)(1 - k xi^2) over a bottom z_b = -T + c xi^2."""
     B, T, Lb, a, tp = p.breadth, p.draught, p.bow_length, p.hermite_a, p.tan_stem

@@ -11,7 +11,7 @@ fluctuates, with an amplitude of order (omega dt)^2.
    within 0.5 % of its mean over the first quarter, and no sample deviates by more than 5 %.
  - The fluctuation is second order: its amplitude at f = 0.5 over that at f = 0.25 is
    4 within 25 %.
---packing random runs the same on the paper's random sheet (a benchmark; docs/ship_in_ice.md).
+--packing random runs the same on the paper's random sheet (a benchmark; docs/validation/ship_5kn_1.5m.md).
 Usage: test_bond_timestep.py LIGGGHTS_ICE_BINARY [--packing hcp|random REPO]"""
 import os
 import re

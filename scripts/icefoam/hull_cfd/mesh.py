@@ -19,7 +19,7 @@ Cell sizes (h = --cell-size, the "basic size"):
   level 3 (h) on the hull surface and in a free-surface box around the hull.
 Domain (L = hull length from the STL): --upstream L ahead of the bow, --downstream
 2L behind the stern, --side 1.5L, --depth 1L below z = 0, top = deck + 0.1L;
-see docs/cfd.md for the physics behind these defaults.
+see docs/reference/hull_cfd.md for the physics behind these defaults.
 
 Errors (exit 2): STL missing/unreadable, STL not closed (open or non-manifold
 edges, also from surfaceCheck), hull that does not cross the waterline or the

@@ -145,7 +145,7 @@ def run_transient(a, case, minfo, V):
     if V > 0 and a.ramp < 10:
         print(f"run_hull: warning: --ramp {a.ramp:g} s: a start faster than about 10 s smears the free surface; "
               "from rest at once (ramp 0) the h = 4 m hull diverged at 93 s, with either time step tried "
-              "(docs/cfd.md)", file=sys.stderr)
+              "(docs/reference/hull_cfd.md)", file=sys.stderr)
     if a.max_dt is None:
         a.max_dt = round(0.4 * math.sqrt(minfo.get("cell_size", 4.0) / GRAVITY), 4)
     with open(os.path.join(case, "system", "caseParameters"), "w") as f:
