@@ -186,12 +186,9 @@ def run_physics(args, np, tag):
                       ["fix ff1 g1 fluid/force %s drag %g update_every 1" % (common, CD),
                        "fix ff10 g10 fluid/force %s drag %g update_every 10" % (common, CD)],
                       ["f_ff1[1]", "f_ff1[5]", "f_ff10[1]", "f_ff10[5]"], 800000, 100, "settle.txt")
-    rc, log = run_liggghts(args, np, wd, "settle", text)
-    if rc != 0 or "ERROR" in log:
-        print(log[-3000:])
-        testing.check(False, "%s settle run" % tag, "rc=%d" % rc)
+    log = run_table(args, np, wd, "settle", text, tag, out)
+    if log is None:
         return None
-    out["settle"] = read_table(os.path.join(wd, "settle.txt"))
 
     # heave: small amplitude (3 cm above equilibrium), with and without drag
     z0 = z_eq + 0.03
@@ -199,12 +196,9 @@ def run_physics(args, np, tag):
                       ["fix ffd gd fluid/force %s drag %g" % (common, CD),
                        "fix ffn gn fluid/force %s drag 0" % common],
                       ["f_ffd[1]", "f_ffn[1]"], 400000, 10, "heave.txt")
-    rc, log = run_liggghts(args, np, wd, "heave", text)
-    if rc != 0 or "ERROR" in log:
-        print(log[-3000:])
-        testing.check(False, "%s heave run" % tag, "rc=%d" % rc)
+    log = run_table(args, np, wd, "heave", text, tag, out)
+    if log is None:
         return None
-    out["heave"] = read_table(os.path.join(wd, "heave.txt"))
 
     # hold: fluid step of HOLD_N DEM steps, loads held (hold forces) or the
     # fluid sample held and the loads re-evaluated every step (hold field)
@@ -222,14 +216,23 @@ def run_physics(args, np, tag):
                       extra_atoms=[(X_SLIDE, -1.0, z_eq), (X_SLIDE, 1.0, z_eq)],
                       extra_lines=["velocity slide1 set %g 0 0 units box" % V_SLIDE,
                                    "velocity slideN set %g 0 0 units box" % V_SLIDE])
-    rc, log = run_liggghts(args, np, wd, "hold", text)
-    if rc != 0 or "ERROR" in log:
-        print(log[-3000:])
-        testing.check(False, "%s hold run" % tag, "rc=%d" % rc)
+    log = run_table(args, np, wd, "hold", text, tag, out)
+    if log is None:
         return None
-    out["hold"] = read_table(os.path.join(wd, "hold.txt"))
     out["hold_warned"] = "'hold forces' over %g s" % (HOLD_N * DT) in log
     return out
+
+
+def run_table(args, np, wd, name, text, tag, out):
+    """Runs the input; on success reads its table name.txt into out[name] and returns the log,
+    else records a failed check and returns None."""
+    rc, log = run_liggghts(args, np, wd, name, text)
+    if rc != 0 or "ERROR" in log:
+        print(log[-3000:])
+        testing.check(False, "%s %s run" % (tag, name), "rc=%d" % rc)
+        return None
+    out[name] = read_table(os.path.join(wd, name + ".txt"))
+    return log
 
 
 def window(rows, t_from):
