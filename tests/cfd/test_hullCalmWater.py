@@ -33,6 +33,7 @@ import numpy as np
 from icefoam import materials, testing
 from icefoam.case import KNOT
 from icefoam.hull_cfd import resistance as hull_resistance
+from icefoam.hull_cfd import rest_check
 from icefoam.openfoam import read_internal_field
 
 H = 4.0                      # basic cell size [m] (background 32 m)
@@ -116,36 +117,19 @@ def main():
 
         # 1. at rest
         subprocess.run(runh + ["--case", case, "--speed-kn", "0", "--end", str(REST_T)], check=True, env=env)
-        sh("postProcess -func writeCellCentres -time 0", case, "log.C", env)
-        C = read_internal_field(os.path.join(case, "0", "C"))
-        tl = "%g" % REST_T
-        U = read_internal_field(os.path.join(case, tl, "U"))
-        a = read_internal_field(os.path.join(case, tl, "alpha.water"))
-        p = read_internal_field(os.path.join(case, tl, "p"))
-        lo, hi = info["hull_bbox"]
-        dx = np.maximum(0, np.maximum(C[:, 0] - hi[0], lo[0] - C[:, 0]))
-        dy = np.maximum(0, C[:, 1] - hi[1])
-        dz = np.maximum(0, lo[2] - C[:, 2])
-        dist = np.sqrt(dx ** 2 + dy ** 2 + dz ** 2)
-        water = a > 0.5
-        m = np.linalg.norm(U, axis=1) if U.ndim == 2 else np.zeros(len(C))
-        far = water & (dist > 20)
-        vol = np.loadtxt(os.path.join(case, "postProcessing", "waterVolume", "0", "volFieldValue.dat"))
-        dv = np.max(np.abs(vol[:, 1] - vol[0, 1])) / vol[0, 1]
+        rest = rest_check.analyse(case, "%g" % REST_T)
+        n_water = int((read_internal_field(os.path.join(case, "0", "C"))[:, 2] < 0).sum())   # for the double body
+        dv = rest["volume_rel_change"]
         testing.check(dv < VOLUME_REL_TOL, f"at rest: water volume change {dv:.2e} < {VOLUME_REL_TOL:g}")
-        mixed = (a > 0.01) & (a < 0.99)
-        zmix = np.max(np.abs(C[mixed, 2])) if mixed.any() else 0.0
-        testing.check(zmix < SURFACE_BAND, f"at rest: {int(mixed.sum())} mixed cells, up to |z| = {zmix:.2f} m "
-              f"(< {SURFACE_BAND:g} m: the surface stays on the z = 0 faces)")
-        testing.check(m[far].max() < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
-              f"{m[far].max():.2e} m/s < {U_FAR_MAX:g}")
-        testing.check(m[water].max() < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water {m[water].max():.3f} m/s "
-              f"< {U_NEAR_MAX:g} (rms {np.sqrt(np.mean(m[water] ** 2)):.3f})")
-        deep = water & (C[:, 2] < -2 * H) & (dist > 20)
-        ph = -RHO * G * C[deep, 2]
-        err = np.max(np.abs(p[deep] - ph) / ph)
-        testing.check(err < P_HYDRO_REL_TOL, f"at rest: hydrostatic p = -rho g z within {err:.2e} < {P_HYDRO_REL_TOL:g} "
-              f"({deep.sum()} cells)")
+        testing.check(rest["mixed_zmax"] < SURFACE_BAND, f"at rest: {rest['mixed_cells']} mixed cells, up to "
+                      f"|z| = {rest['mixed_zmax']:.2f} m (< {SURFACE_BAND:g} m: the surface stays on the z = 0 faces)")
+        testing.check(rest["u_far_max"] < U_FAR_MAX, f"at rest {REST_T:g} s: max |U| in water > 20 m from hull "
+                      f"{rest['u_far_max']:.2e} m/s < {U_FAR_MAX:g}")
+        testing.check(rest["u_water_max"] < U_NEAR_MAX, f"at rest {REST_T:g} s: max |U| in water "
+                      f"{rest['u_water_max']:.3f} m/s < {U_NEAR_MAX:g} (rms {rest['u_water_rms']:.3f})")
+        err = rest["p_hydro_err"]
+        testing.check(err < P_HYDRO_REL_TOL, f"at rest: hydrostatic p = -rho g z within {err:.2e} < "
+                      f"{P_HYDRO_REL_TOL:g} (water cells deeper than 2h and > 20 m from the hull)")
 
         # 2. moving, serial and parallel
         res = {}
@@ -177,7 +161,6 @@ def main():
         subprocess.run(mesh + ["--stl", stl, "--cell-size", str(H), "--case", dbcase, "--double-body"],
                        check=True, env=env)
         dbinfo = json.load(open(os.path.join(dbcase, "meshInfo.json")))
-        n_water = int((C[:, 2] < 0).sum())
         testing.check(dbinfo["cells"] == n_water and dbinfo["checkMesh_ok"] and dbinfo["waterplane_faces"] > 0,
               f"double body: {dbinfo['cells']} cells = the {n_water} water cells of the VOF mesh, "
               f"{dbinfo['waterplane_faces']} waterplane faces, checkMesh OK")
@@ -204,6 +187,7 @@ def main():
         last = max((d for d in os.listdir(dbcase) if d.isdigit() and int(d) > 0), key=int)
         Ud, pd = (read_internal_field(os.path.join(dbcase, last, f)) for f in ("U", "p"))
         q = 0.5 * V ** 2
+        lo, hi = info["hull_bbox"]
         outer = (Cd[:, 0] > hi[0] + 5) | ((Cd[:, 1] > hi[1] + 20) & (Cd[:, 0] > lo[0]) & (Cd[:, 0] < hi[0]))
         dev = np.abs(pd[outer] + 0.5 * np.sum(Ud[outer] ** 2, axis=1) - q) / q
         testing.check(dev.max() < BERNOULLI_TOL, f"double body: Bernoulli p + |U|^2/2 = V^2/2 within {dev.max():.2e} "
