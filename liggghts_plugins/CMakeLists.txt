@@ -1,7 +1,8 @@
 # liggghts-ice: the stock LIGGGHTS front end with this project's styles registered.
 # Each style is one fix_*.{h,cpp} or compute_*.{h,cpp} pair that declares itself with
 # FixStyle(...) / ComputeStyle(...) as LAMMPS styles do; the style tables below are
-# generated from those headers, as LAMMPS generates style_fix.h.
+# generated from those headers, as LAMMPS generates style_fix.h. Helpers of a style
+# are named otherwise (bond_*: parts of fix bond/parallel).
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts REQUIRED)
 find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
 
@@ -19,7 +20,8 @@ foreach(kind fix compute)
   file(CONFIGURE OUTPUT ${style_dir}/style_ice_${kind}.h CONTENT "${content}")
 endforeach()
 
-add_library(ice_styles STATIC ${STYLE_SOURCES} register_styles.cpp)
+add_library(ice_styles STATIC ${STYLE_SOURCES} register_styles.cpp bond_creation.cpp bond_evaluation.cpp
+  bond_record.cpp)
 target_include_directories(ice_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${style_dir} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(ice_styles PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX ice_coupling)
 target_compile_options(ice_styles PRIVATE -Wall -Wno-unused-parameter)

@@ -1,5 +1,10 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Copyright (C) 2026 icefoam-dem contributors
 /* fix bond/parallel: Potyondy-Cundall parallel bonds between granular spheres,
-   with tensile and shear rupture. Documentation: doc/fix_bond_parallel.txt */
+   with tensile and shear rupture. Documentation: doc/fix_bond_parallel.txt
+   The fix keeps the bonds (per-atom storage, migration, restart, diagnostics) and runs
+   the bond kernel (bond_kernel.h) over them; bonds form in bond_creation.h, their
+   strength factors come from bond_strength.h, broken ones are written by bond_record.h. */
 
 #ifdef FIX_CLASS
 
@@ -14,6 +19,8 @@ FixStyle(bond/parallel,FixBondParallel)
 #include <vector>
 
 #include "fix.h"
+
+namespace IceBond { class BrokenBondRecord; }
 
 namespace LAMMPS_NS {
 
@@ -57,6 +64,8 @@ class FixBondParallel : public Fix {
   // in memory the three constants (rest) and the history from FN on (one 64-byte
   // aligned record of NSTATE values per bond) are kept apart
   enum { NREST = FN, NSTATE = NHIST - FN };
+  // offsets in a history record
+  enum { H_FN = 0, H_FS = FS - FN, H_MT = MT - FN, H_MB = MB - FN };
 
  private:
   double youngs_modulus;     // bond Young's modulus E
@@ -72,6 +81,7 @@ class FixBondParallel : public Fix {
   double dt_safety;          // warn above dt_safety * dt_bond
   bigint create_step;        // timestep at which bonds form (-1: first setup)
   int max_bonds;
+  IceBond::BrokenBondRecord *record;  // keyword broken_bonds, else NULL
 
   bool bonds_created;
   double max_rest_length;
@@ -107,9 +117,9 @@ class FixBondParallel : public Fix {
   bool use_avx2;                   // run the kernel four bonds at a time (the CPU has AVX2)
 
   void create_bonds();
+  void report_bonds();
   void check_timestep();
   int find_slot(int i, int tag_partner) const;
-  double strength_factor(int tag_a, int tag_b) const;
   void remove_bond(int i, int k);
   int pack_atom(int i, double *buf) const;
   int unpack_atom(int i, const double *buf);
