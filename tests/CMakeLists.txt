@@ -1,4 +1,4 @@
-foreach(dir cases cfd coupling geometry liggghts resistance)
+foreach(dir bond_kernel cases cfd coupling geometry liggghts resistance)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
