@@ -7,7 +7,7 @@ function(icefoam_test_environment)
   set_property(TEST ${folder_tests} APPEND PROPERTY ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/scripts")
 endfunction()
 
-foreach(area cases cfd coupling geometry liggghts resistance)
+foreach(area bond_kernel cases cfd coupling geometry liggghts resistance)
   add_subdirectory(${area})
 endforeach()
 

@@ -2,7 +2,8 @@
 # Names: liggghts.<subject>.<check>; each test_<subject>.py is one harness run (icefoam.testing).
 set(PY /usr/bin/python3)
 foreach(test driver:styles_and_errors bond_pair:loads_and_rupture bond_beam:euler_bernoulli
-             bond_parallel_restart:restart_and_ranks bond_strength_spread:weibull bond_timestep:stability_limit
+             bond_parallel_restart:restart_and_ranks bond_record:once_per_bond
+             bond_strength_spread:weibull bond_timestep:stability_limit
              mesh_wall_forces:hull_loads floating_sheet:hydrostatic_draft)
   string(REPLACE ":" ";" parts ${test})
   list(GET parts 0 subject)
