@@ -58,7 +58,7 @@ import time
 
 import numpy as np
 
-from icefoam import ice_sheet, materials, paths
+from icefoam import ice_sheet, materials, paths, report
 from icefoam import liggghts as lr
 
 ROOT = paths.ROOT
@@ -329,7 +329,6 @@ def summary(results):
     return "\n".join(lines)
 
 
-BEGIN, END = "<!-- flexural_strength.py results: begin -->", "<!-- flexural_strength.py results: end -->"
 
 
 def main():
@@ -362,8 +361,8 @@ def main():
                     help="running-median window of the load for the peak after the first break (samples)")
     ap.add_argument("--timeout", type=float, default=600, help="per LIGGGHTS run (s)")
     ap.add_argument("--json", help="also write all results as JSON here")
-    ap.add_argument("--out", help="markdown file for the tables: replaces the part between the markers %s and "
-                    "%s if the file has them, else writes the file" % (BEGIN, END))
+    ap.add_argument("--out", help="markdown page for the tables (e.g. docs/validation/flexural_strength.md): "
+                    "replaces its section of the script's results (icefoam.report)")
     args = ap.parse_args()
     results = []
     for geom in args.geometry:
@@ -376,21 +375,10 @@ def main():
                           "E_eff %.3g Pa, t_fail/T1 %.1f, %.1f s (%s)" % (
                               geom, packing, layers, r["seed"], r["F_max"], r["sigma_f"], r["ratio"], r["F_peak"],
                               r["E_eff"], r["t_fail_over_T1"], r["run_seconds"], r["workdir"]), file=sys.stderr)
-    text = "%s\n\n%s\n\n%s\n\n%s\n" % (
-        "Command: `scripts/bench_flexural_strength.py --layers %s --packing %s --geometry %s --seeds %s "
-        "--width %g --speed %g --dt %g --bond-damping %g --bond-strength %g`" % (
-            " ".join(map(str, args.layers)), " ".join(args.packing), " ".join(args.geometry),
-            " ".join(map(str, args.seeds)), args.width, args.speed, args.dt, args.bond_damping, args.bond_strength),
-        summary(results), "Per bar:", table(results))
+    text = "%s\n\n%s\n\n%s\n" % (summary(results), "Per bar:", table(results))
     print(text)
     if args.out:
-        old = open(args.out).read() if os.path.exists(args.out) else ""
-        if BEGIN in old and END in old:
-            new = old[:old.index(BEGIN) + len(BEGIN)] + "\n" + text + old[old.index(END):]
-        else:
-            new = BEGIN + "\n" + text + END + "\n"
-        with open(args.out, "w") as f:
-            f.write(new)
+        report.write_section(args.out, "bench_flexural_strength.py", text)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)

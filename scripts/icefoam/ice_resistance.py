@@ -91,12 +91,26 @@ def stem_at(when, t, stem_x):
     return float(np.interp(when, t, stem_x))
 
 
-def crack_sequence(post, dt, t, stem_x):
+def read_broken_bonds(post):
+    """The run's record of broken bonds (fix bond/parallel broken_bonds, post/broken_bonds.txt):
+    (steps, midpoints (n, 3), modes), or None for a run without one."""
+    path = os.path.join(post, "broken_bonds.txt")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        rows = [line.split() for line in f if line.strip() and not line.startswith("#")]
+    steps = np.array([int(r[0]) for r in rows], dtype=int)
+    midpoints = np.array([[float(v) for v in r[3:6]] for r in rows]).reshape(-1, 3)
+    return steps, midpoints, np.array([r[6] for r in rows])
+
+
+def crack_sequence(post, dt, t, stem_x, record):
     """Per particle dump: damaged particles (fewer bonds than at the start), how far
     ahead of the stem and abeam the damage reaches, and the pieces cut out of the sheet
     (fragments of at least PIECE particles besides the sheet itself). Radial cracks
     lengthen the damage without cutting pieces; circumferential cracks cut them. The stem
-    position at a dump is the run's own (resistance.txt's stem_x at times t).
+    position at a dump is the run's own (resistance.txt's stem_x at times t); the bonds
+    broken by then, in tension and in shear, come from the run's record of broken bonds.
     Returns (rows, snapshots for the top views, bonds per particle at the start)."""
     dumps = liggghts.vtk_series(post)
     rows, snapshots, bonds0 = [], [], None
@@ -112,10 +126,18 @@ def crack_sequence(post, dt, t, stem_x):
         _, sizes = np.unique(d["c_fragments"], return_counts=True)
         sizes = np.sort(sizes)[::-1]
         stem = stem_at(step * dt, t, stem_x)
-        rows.append({"t": step * dt, "stem_x": stem, "damaged": int(damaged_now.sum()),
-                     "pieces": int((sizes[1:] >= PIECE).sum()), "largest_piece": int(sizes[1]) if len(sizes) > 1 else 0,
-                     "damage_ahead_of_stem_m": float(x0[damaged_now, 0].max() - stem) if damaged_now.any() else 0.0,
-                     "damage_half_width_m": float(np.abs(x0[damaged_now, 1]).max()) if damaged_now.any() else 0.0})
+        row = {"t": step * dt, "stem_x": stem, "damaged": int(damaged_now.sum()),
+               "pieces": int((sizes[1:] >= PIECE).sum()), "largest_piece": int(sizes[1]) if len(sizes) > 1 else 0,
+               "damage_ahead_of_stem_m": float(x0[damaged_now, 0].max() - stem) if damaged_now.any() else 0.0,
+               "damage_half_width_m": float(np.abs(x0[damaged_now, 1]).max()) if damaged_now.any() else 0.0}
+        if record is not None:
+            steps, midpoints, modes = record
+            by_now = steps <= step
+            row["bonds_broken_in_tension"] = int((by_now & (modes == "tension")).sum())
+            row["bonds_broken_in_shear"] = int((by_now & (modes == "shear")).sum())
+            # the crack tip: the farthest bond broken so far, where it broke, against the stem now
+            row["broken_bond_ahead_of_stem_m"] = float(midpoints[by_now, 0].max() - stem) if by_now.any() else 0.0
+        rows.append(row)
         snapshots.append((step * dt, {"x": d["x"][order], "fragment": d["c_fragments"][order], "damaged": damaged_now}))
     return rows, snapshots, bonds0
 
@@ -157,10 +179,15 @@ def summarize(dem):
     extent, _ = damage_extent(post, 0.5 * case.number(params, "sheet_width"), case.number(params, "sheet_length"),
                               case.number(params, "diameter"))
     summary.update((k, v) for k, v in extent.items() if k != "damaged_next_to_tethered_edges_fraction")
-    rows, snapshots, bonds0 = crack_sequence(post, case.number(params, "dt"), t, stem_x)
+    dt = case.number(params, "dt")
+    record = read_broken_bonds(post)
+    rows, snapshots, bonds0 = crack_sequence(post, dt, t, stem_x, record)
     if rows:
-        broken = data[:, 6] > 0
-        t_break = float(t[broken][0]) if broken.any() else None
+        if record is not None:
+            t_break = float(record[0].min() * dt) if len(record[0]) else None
+        else:
+            broken = data[:, 6] > 0
+            t_break = float(t[broken][0]) if broken.any() else None
         t_piece = next((r["t"] for r in rows if r["pieces"] > 0), None)
         summary["crack_sequence"] = {"t_first_bond_broken_s": t_break, "t_first_piece_s": t_piece,
                                      "piece_min_particles": PIECE, "dumps": rows}
@@ -200,11 +227,12 @@ def report(summary, extent, half_width):
         out.append("  crack sequence: first bond broken at %s s, first piece (>= %d particles) cut out at %s s"
                    % ("%.2f" % cs["t_first_bond_broken_s"] if cs["t_first_bond_broken_s"] is not None else "-", PIECE,
                       "%.1f" % cs["t_first_piece_s"] if cs["t_first_piece_s"] is not None else "-"))
-        out.append("     t (s)  damaged  ahead of stem (m)  half width (m)  pieces  largest piece")
+        out.append("     t (s)  damaged  ahead of stem (m)  half width (m)  pieces  largest piece"
+                   "  broken: tension  shear")
         for r in cs["dumps"]:
-            out.append("  %8.1f  %7d  %17.1f  %14.1f  %6d  %13d" % (r["t"], r["damaged"], r["damage_ahead_of_stem_m"],
-                                                                  r["damage_half_width_m"], r["pieces"],
-                                                                  r["largest_piece"]))
+            out.append("  %8.1f  %7d  %17.1f  %14.1f  %6d  %13d  %15s  %5s"
+                       % (r["t"], r["damaged"], r["damage_ahead_of_stem_m"], r["damage_half_width_m"], r["pieces"],
+                          r["largest_piece"], r.get("bonds_broken_in_tension", "-"), r.get("bonds_broken_in_shear", "-")))
     out.append("  Lindqvist (1989): %.3g MN; Ni et al. 2020 at 5 kn in 1.5 m ice: 1.9 MN (simulation), 2.0 MN (ice tank)"
                % (summary["lindqvist_N"] / 1e6))
     return out

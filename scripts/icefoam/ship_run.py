@@ -10,7 +10,7 @@ import subprocess
 import sys
 import time
 
-from . import case, ice_resistance, materials, paths
+from . import case, ice_resistance, materials, paths, report
 
 REQUIRED = ("speed_kn", "diameter", "layers", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
 
@@ -37,22 +37,13 @@ def case_box(params, hull):
             -half, half, -hull["draught"] - 5.0, hull["depth"] - hull["draught"] + 5.0]
 
 
-def commit():
-    """The repository's commit (with '+changes' if the work tree differs), or 'unknown'."""
-    def git(*args):
-        p = subprocess.run(["git", "-C", paths.ROOT] + list(args), capture_output=True, text=True)
-        return p.stdout.strip() if p.returncode == 0 else ""
-    head = git("rev-parse", "--short=12", "HEAD")
-    return (head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")) if head else "unknown"
-
-
 def record_inputs(dem, params, overrides, np_):
     """Writes DEM/post/run.json: every input of the run and what the runner derives from
     them (the ship speed in m/s, which LIGGGHTS receives as ship_speed), so that the
     post-processing reads the run's own inputs."""
     record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
               "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
-              "commit": commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+              "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
     os.makedirs(os.path.join(dem, "post"), exist_ok=True)
     with open(os.path.join(dem, "post", "run.json"), "w") as f:
         json.dump(record, f, indent=1)

@@ -6,6 +6,7 @@ hull, post-processing) runs on 2 ranks in a copy of the case and breaks ice:
  - no bond breaks before the stem touches the ice (the sheet is not pre-stressed, and its
    tethered edges hold it without straining it);
  - the ice pushes the hull aft and up on average (the bow rides onto the ice);
+ - the record of broken bonds holds every broken bond;
  - the outputs a user looks for exist: resistance.txt with a header, the plot,
    summary.json with the crack sequence, the top views, VTK files of ice and hull,
    restart files.
@@ -45,6 +46,10 @@ after = t > summary["t_first_contact_s"]
 testing.check(-fx[after].mean() > 0, "mean ice resistance after contact is positive", "%.3g N" % -fx[after].mean())
 testing.check(fz[after].mean() > 0, "the ice pushes the hull up on average (bow riding onto the ice)", "%.3g N" % fz[after].mean())
 testing.check(summary["bonds_broken"] > 10, "bonds break", "%d" % summary["bonds_broken"])
+last = summary["crack_sequence"]["dumps"][-1]
+testing.check(last["bonds_broken_in_tension"] + last["bonds_broken_in_shear"] == summary["bonds_broken"],
+              "the record of broken bonds (post/broken_bonds.txt) has every broken bond",
+              "%d in tension + %d in shear" % (last["bonds_broken_in_tension"], last["bonds_broken_in_shear"]))
 first_break = summary["crack_sequence"]["t_first_bond_broken_s"]
 testing.check(first_break is not None
       and first_break >= summary["t_first_contact_s"], "no bond breaks before the stem touches the ice", "first at %s s, contact at %.2f s"
