@@ -1,4 +1,6 @@
 add_test(NAME resistance.lindqvist.limits
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lindqvist.py)
+add_test(NAME resistance.ice_resistance.window_and_statistics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ice_resistance.py)
 
 icefoam_test_environment()
