@@ -1,30 +1,187 @@
-"""Runs a ship-in-level-ice case: makes the hull STL and the ice sheet, runs LIGGGHTS
-(liggghts-ice) on the case's DEM/in.liggghts, then post-processes the ice resistance.
+"""Runs a ship-in-level-ice case: checks every input, makes the hull STL and the ice
+sheet, runs LIGGGHTS (liggghts-ice) on the case's DEM/in.liggghts, then post-processes
+the ice resistance.
 
 The case's DEM/in.liggghts is the one source of its parameters (its 'variable NAME
 index VALUE' lines, with cases/common/materials.in for the materials); overrides
-NAME VALUE apply to both LIGGGHTS (as liggghts -var) and the Python side."""
+NAME VALUE apply to both LIGGGHTS (as liggghts -var) and the Python side. Every value
+is checked against icefoam.case.VARIABLES before anything is written.
+
+Output: DEM/post/. A run refuses to replace an earlier run's results without force;
+post/run.json records every input, the commit and the run's status (running, complete,
+failed, stopped); summary.json is written only by a run that completed. A signal
+(SIGTERM, SIGINT) stops every rank; resume continues from the last whole restart file
+with the recorded inputs."""
+import glob
 import json
+import math
 import os
+import re
+import shutil
+import signal
 import subprocess
 import sys
+import tempfile
 import time
 
-from . import case, ice_resistance, materials, paths, report
+from . import case, hull as hull_geometry, ice_resistance, ice_sheet, lindqvist, materials, paths, reference
+from . import report, stl
+from .case import CaseError
 
-REQUIRED = ("speed_kn", "diameter", "layers", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
+REQUIRED = ("speed_kn", "diameter", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
+MODEL_DEFAULTS = {"bond_damping": "0", "bond_weibull": "0"}     # cases/common/DEM/in.bonds
+MADE_BY_A_RUN = ("post", "hull.stl", "hull.json", "ice.data", "ice.json", "ice_packing")
+HULL_OPTIONS = {"hull_length": "--length", "hull_breadth": "--breadth", "hull_draught": "--draught",
+                "hull_depth": "--depth", "hull_stem_angle": "--stem-angle", "hull_waterline_angle": "--waterline-angle",
+                "hull_flare_angle": "--flare-angle"}
+DT_FRACTION = 0.8        # dt auto: this fraction of the smaller limit
+RAYLEIGH_FRACTION = 0.2  # of the Rayleigh time, the usual DEM bound for Hertz contacts
 
 
-def _step(dem, name, cmd, log):
-    start = time.time()
-    print("run_ship_case: %s ..." % name, flush=True)
-    with open(os.path.join(dem, log), "w") as out:
-        p = subprocess.run(cmd, cwd=dem, stdout=out, stderr=subprocess.STDOUT)
-    if p.returncode != 0:
-        tail = open(os.path.join(dem, log)).read().splitlines()[-25:]
-        sys.exit("run_ship_case: step '%s' failed (exit %d); log: %s\n%s"
-                 % (name, p.returncode, os.path.join(dem, log), "\n".join(tail)))
-    print("run_ship_case: %s done (%.0f s)" % (name, time.time() - start), flush=True)
+def say(text):
+    print("run_ship_case: " + text, flush=True)
+
+
+# ---------------------------------------------------------------------------
+# inputs
+
+
+def load(case_dir, overrides):
+    """(dem, params, values): the case's variables (strings, with the model's and the
+    materials' defaults and the overrides) and their checked values; CaseError naming
+    every bad input."""
+    dem = os.path.join(os.path.abspath(case_dir), "DEM")
+    script = os.path.join(dem, "in.liggghts")
+    if not os.path.isfile(script):
+        raise CaseError("%s not found (a case folder holds DEM/in.liggghts)" % script)
+    case.check_names(overrides, script)
+    where = {}
+    params = {}
+    for path, label in ((paths.MATERIALS, "cases/common/materials.in"), (script, "DEM/in.liggghts")):
+        for name, (value, line) in case.read_variables_with_lines(path).items():
+            params[name], where[name] = value, "%s line %d" % (label, line)
+    for name, value in MODEL_DEFAULTS.items():
+        if name not in params:
+            params[name], where[name] = value, "cases/common/DEM/in.bonds"
+    for name, value in overrides:
+        params[name], where[name] = value, "--var"
+    unknown = [n for n in params if n not in case.VARIABLES and n not in ("common",)]
+    if unknown:
+        raise CaseError("%s sets %s, which no ship case takes (the list: docs/reference/case_variables.md)"
+                        % (script, ", ".join(unknown)))
+    missing = [k for k in REQUIRED if k not in params]
+    if "layers" not in params and "ice_thickness" not in params:
+        missing.append("layers (or ice_thickness)")
+    if missing:
+        raise CaseError("%s lacks 'variable NAME index VALUE' lines for: %s" % (script, ", ".join(missing)))
+    params["common"] = paths.COMMON_DEM       # the runner passes the shared model's absolute path
+    values = case.check_values(params, where)
+    derive_layers(params, values, where)
+    check_consistency(values, where)
+    return dem, params, values
+
+
+def sheet_thickness(packing, layers, d):
+    """Thickness of N layers of spheres of diameter d: N d (random), d (1 + (N - 1) sqrt(2/3)) (hcp)."""
+    return ice_sheet.hcp_thickness(layers, d) if packing == "hcp" else layers * d
+
+
+def derive_layers(params, values, where):
+    """Layers from ice_thickness where that is given (it must be whole layers of the
+    spheres), and the thickness the layers give."""
+    d, packing = values["diameter"], values["packing"]
+    if "ice_thickness" in values:
+        h = values["ice_thickness"]
+        layers = max(1, int(round(h / d if packing == "random" else 1 + (h / d - 1) / ice_sheet.HCP_LAYER_SPACING)))
+        made = sheet_thickness(packing, layers, d)
+        if abs(made - h) > 0.01 * h:
+            raise CaseError("ice_thickness = %g m (%s) cannot be made of whole layers of %g m spheres, %s: %d layers "
+                            "give %.4g m, %d give %.4g m; change ice_thickness or diameter"
+                            % (h, where["ice_thickness"], d, packing, layers, made, layers + 1,
+                               sheet_thickness(packing, layers + 1, d)))
+        if "layers" in values and values["layers"] != layers and where.get("layers") == "--var":
+            raise CaseError("layers = %d (--var) and ice_thickness = %g m (%s, %d layers) disagree: give one of them"
+                            % (values["layers"], h, where["ice_thickness"], layers))
+        values["layers"], params["layers"], where["layers"] = layers, str(layers), "from ice_thickness"
+    values["thickness"] = sheet_thickness(packing, values["layers"], d)
+
+
+def check_consistency(values, where):
+    """Inputs that are valid one by one but not together."""
+    errors = []
+    v = values
+    if v["rho_ice"] >= v["rho_water"]:
+        errors.append("rho_ice = %g kg/m^3 (%s) is not below rho_water = %g (%s): the ice would sink"
+                      % (v["rho_ice"], where["rho_ice"], v["rho_water"], where["rho_water"]))
+    speed = v["speed_kn"] * case.KNOT
+    if speed * v["run_time"] <= v["start_gap"]:
+        errors.append("run_time = %g s (%s) ends before the stem reaches the ice edge, %g m ahead at %.3g m/s "
+                      "(t = %.3g s)" % (v["run_time"], where["run_time"], v["start_gap"], speed, v["start_gap"] / speed))
+    for name in ("sheet_length", "sheet_width"):
+        if v[name] < 4 * v["diameter"]:
+            errors.append("%s = %g m (%s) is less than 4 sphere diameters (%g m)"
+                          % (name, v[name], where[name], 4 * v["diameter"]))
+    for name in ("print_every", "output_every"):
+        if v["dt"] != "auto" and v[name] < v["dt"]:
+            errors.append("%s = %g s (%s) is shorter than the time step dt = %g s"
+                          % (name, v[name], where[name], v["dt"]))
+        if v[name] > v["run_time"]:
+            errors.append("%s = %g s (%s) is longer than the run (run_time %g s): nothing would be written"
+                          % (name, v[name], where[name], v["run_time"]))
+    if "hull_stl" in v and not os.path.isfile(v["hull_stl"]):
+        errors.append("hull_stl = %s (%s): no such file" % (v["hull_stl"], where["hull_stl"]))
+    if errors:
+        raise CaseError("; ".join(errors))
+
+
+def hull_breadth(values):
+    """The hull's breadth before it is made: the user STL's, or the parametric hull's."""
+    if "hull_stl" in values:
+        return hull_geometry.measure_main_dimensions(read_hull_stl(values["hull_stl"]))["B"]
+    return values.get("hull_breadth", hull_geometry.HullParams().breadth)
+
+
+def read_hull_stl(path):
+    """The triangles of a user's hull STL, checked closed and outward (CaseError otherwise)."""
+    try:
+        tris = stl.read_stl(path)
+        stl.check_closed(tris, "hull_stl %s" % path, tol=1e-9 * float(abs(tris).max()))
+        stl.check_outward(tris, "hull_stl %s" % path)
+    except stl.MeshError as e:
+        raise CaseError(str(e))
+    return tris
+
+
+def check_geometry(values):
+    breadth = hull_breadth(values)
+    if values["sheet_width"] <= breadth:
+        raise CaseError("sheet_width = %g m is not wider than the ship (breadth %g m): the ship would cut it in "
+                        "two without breaking it; give sheet_width > %g m" % (values["sheet_width"], breadth, breadth))
+
+
+# ---------------------------------------------------------------------------
+# what a run makes
+
+
+def make_hull(dem, params, values):
+    """DEM/hull.stl and DEM/hull.json: the parametric hull (make_hull.py), or the user's STL
+    measured from its triangles."""
+    if "hull_stl" not in values:
+        options = sum(([flag, params[name]] for name, flag in HULL_OPTIONS.items() if name in params), [])
+        step(dem, "hull", [paths.PYTHON, os.path.join(paths.SCRIPTS, "make_hull.py"), "--out", "hull.stl",
+                           "--json", "hull.json", "--resolution", params.get("hull_resolution", "1")] + options,
+             "log.hull")
+        return
+    tris = read_hull_stl(values["hull_stl"])
+    shutil.copy(values["hull_stl"], os.path.join(dem, "hull.stl"))
+    m = hull_geometry.measure_all(tris)
+    parameters = {"length": m["L"], "breadth": m["B"], "draught": m["T"], "depth": m["depth"],
+                  "stem_angle": m["stem_angle"], "waterline_angle": m["waterline_angle"], "flare_angle": m["flare_angle"],
+                  "bow_length": m["bow_length"], "x_aft": m["x_min"], "x_stem_head": m["x_max"]}
+    with open(os.path.join(dem, "hull.json"), "w") as f:
+        json.dump({"stl": os.path.abspath(values["hull_stl"]), "parameters": parameters, "measured": m}, f, indent=1)
+    say("hull: %s, measured: L %.1f m, B %.1f m, T %.1f m, stem angle %.1f deg"
+        % (values["hull_stl"], m["L"], m["B"], m["T"], m["stem_angle"]))
 
 
 def case_box(params, hull):
@@ -37,56 +194,275 @@ def case_box(params, hull):
             -half, half, -hull["draught"] - 5.0, hull["depth"] - hull["draught"] + 5.0]
 
 
-def record_inputs(dem, params, overrides, np_):
-    """Writes DEM/post/run.json: every input of the run and what the runner derives from
-    them (the ship speed in m/s, which LIGGGHTS receives as ship_speed), so that the
-    post-processing reads the run's own inputs."""
-    record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
-              "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
-              "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
-    os.makedirs(os.path.join(dem, "post"), exist_ok=True)
-    with open(os.path.join(dem, "post", "run.json"), "w") as f:
+def make_ice(dem, params, np_, hull):
+    L, W = case.number(params, "sheet_length"), case.number(params, "sheet_width")
+    step(dem, "ice sheet", [paths.PYTHON, os.path.join(paths.SCRIPTS, "make_level_ice.py"), "-o", "ice.data",
+                            "--packing", params["packing"], "--layers", params["layers"],
+                            "--diameter", params["diameter"], "--lx", str(L), "--ly", str(W),
+                            "--x0", "0", "--y0", str(-0.5 * W), "--np", str(np_), "--z-bottom", "hydrostatic",
+                            "--rho-ice", params["rho_ice"], "--rho-water", params["rho_water"],
+                            "--gap", params["bond_gap"], "--liggghts", paths.LIGGGHTS_ICE, "--box"]
+         + ["%g" % b for b in case_box(params, hull)] + ["--json", "ice.json"]
+         + (["--tile", "20"] if params["packing"] == "random" and min(L, W) > 30 else []), "log.ice")
+
+
+def step(dem, name, cmd, log):
+    start = time.time()
+    say("%s ..." % name)
+    with open(os.path.join(dem, log), "w") as out:
+        p = subprocess.run(cmd, cwd=dem, stdout=out, stderr=subprocess.STDOUT)
+    if p.returncode != 0:
+        tail = open(os.path.join(dem, log)).read().splitlines()[-25:]
+        sys.exit("run_ship_case: step '%s' failed (exit %d); log: %s\n%s"
+                 % (name, p.returncode, os.path.join(dem, log), "\n".join(tail)))
+    say("%s done (%.0f s)" % (name, time.time() - start))
+
+
+def rayleigh_time(values):
+    """Rayleigh time of the Hertz contacts, pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))."""
+    nu = values["ice_poisson"]
+    G = values["ice_modulus"] / (2.0 * (1.0 + nu))
+    return math.pi * 0.5 * values["diameter"] * math.sqrt(values["rho_ice"] / G) / (0.1631 * nu + 0.8766)
+
+
+def bond_limit(dem, params, np_):
+    """The bond stability limit (s) of this sheet as fix bond/parallel computes it (a run 0
+    of the sheet with the case's bonds, cases/common/DEM/in.bonds)."""
+    work = tempfile.mkdtemp(prefix="dt_check_", dir=dem)
+    text = """units si
+atom_style granular
+atom_modify map array
+boundary m m m
+newton off
+communicate single vel yes
+read_data %s
+neighbor $(0.2*v_diameter) bin
+hard_particles yes
+include %s
+include %s/in.ice_contact
+timestep 1e-12
+include %s/in.bonds
+run 0
+""" % (os.path.join(dem, "ice.data"), paths.MATERIALS, paths.COMMON_DEM, paths.COMMON_DEM)
+    with open(os.path.join(work, "in.dt_check"), "w") as f:
+        f.write(text)
+    os.makedirs(os.path.join(work, "post"))
+    cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.dt_check", "-log",
+           "log.dt_check"] + sum((["-var", k, v] for k, v in params.items()), [])
+    p = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+    m = re.search(r"bond stability limit ([0-9.eE+-]+) s", p.stdout + p.stderr)
+    if p.returncode != 0 or not m:
+        raise CaseError("the time-step check (fix bond/parallel on the sheet, %s) failed:\n%s"
+                        % (work, (p.stdout + p.stderr)[-2000:]))
+    shutil.rmtree(work, ignore_errors=True)
+    return float(m.group(1))
+
+
+def choose_dt(dem, params, values, np_):
+    """The time step: dt auto is DT_FRACTION of the smaller of the bond limit and
+    RAYLEIGH_FRACTION Rayleigh times; a given dt is reported against both (fix
+    bond/parallel stops a run above its limit)."""
+    t_r = RAYLEIGH_FRACTION * rayleigh_time(values)
+    if values["dt"] != "auto":
+        if values["dt"] > t_r:
+            raise CaseError("dt = %g s is above %g of the contacts' Rayleigh time (%g s): Hertz contacts "
+                            "would be unresolved; use dt <= %g s or dt auto" % (values["dt"], RAYLEIGH_FRACTION,
+                                                                                 t_r / RAYLEIGH_FRACTION, t_r))
+        say("time step %g s = %.2f of %g x the Rayleigh time (fix bond/parallel checks its own limit)"
+            % (values["dt"], values["dt"] / t_r, RAYLEIGH_FRACTION))
+        return
+    limit = bond_limit(dem, params, np_)
+    dt = float("%.3g" % (DT_FRACTION * min(limit, t_r)))
+    params["dt"], values["dt"] = repr(dt), dt
+    say("time step (dt auto) %g s: %g of the smaller of the bond limit %g s and %g x the Rayleigh time %g s"
+        % (dt, DT_FRACTION, limit, RAYLEIGH_FRACTION, t_r / RAYLEIGH_FRACTION))
+    check_consistency(values, {k: "--var" for k in values})
+
+
+def report_settings(values, hull):
+    speed = values["speed_kn"] * case.KNOT
+    say("ice: %d layer(s) of %g m spheres, %s packing: %.4g m thick; sheet %g x %g m; %g kn (%.4g m/s), "
+        "stem %g m from the ice edge, %g s simulated" % (values["layers"], values["diameter"], values["packing"],
+                                                          values["thickness"], values["sheet_length"],
+                                                          values["sheet_width"], values["speed_kn"], speed,
+                                                          values["start_gap"], values["run_time"]))
+    r = lindqvist.resistance(hull["length"], hull["breadth"], hull["draught"], hull["stem_angle"],
+                             hull["waterline_angle"], values["thickness"], speed,
+                             youngs_modulus=values["flexural_modulus"], poisson=values["flexural_poisson"],
+                             rho_ice=values["rho_ice"], rho_water=values["rho_water"],
+                             friction=values["ice_friction"], g=values["gravity"])["total"]
+    say("reference at this speed and thickness: Lindqvist (1989) %.3g MN; %s"
+        % (r / 1e6, reference.describe(values["speed_kn"], values["thickness"])))
+
+
+# ---------------------------------------------------------------------------
+# output folder, run record, signals, resume
+
+
+def record_path(dem):
+    return os.path.join(dem, "post", "run.json")
+
+
+def read_record(dem):
+    path = record_path(dem)
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def write_record(dem, record):
+    with open(record_path(dem) + ".new", "w") as f:
         json.dump(record, f, indent=1)
-    return record
+    os.replace(record_path(dem) + ".new", record_path(dem))
 
 
-def run(case_dir, np_=2, overrides=(), post_only=False):
+def clear_output(dem, force):
+    """Makes room for a fresh run: refuses while an earlier run's results are there, unless force."""
+    earlier = read_record(dem)
+    present = [n for n in MADE_BY_A_RUN if os.path.exists(os.path.join(dem, n))]
+    if present and not force:
+        what = ("a %s run started %s" % (earlier.get("status"), earlier.get("started"))) if earlier else \
+            "earlier output (%s)" % ", ".join(present)
+        raise CaseError("%s holds %s: --force replaces it, --resume continues a stopped run, Allclean removes it"
+                        % (dem, what))
+    for name in present:
+        path = os.path.join(dem, name)
+        shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)
+    for path in glob.glob(os.path.join(dem, "log.*")):
+        os.remove(path)
+
+
+def whole_restarts(dem):
+    """Steps N of the restart files post/ship.N.restart that are whole: LIGGGHTS printed (and
+    flushed) its thermo line for step N, which it writes after the restart file."""
+    printed = set()
+    for log in glob.glob(os.path.join(dem, "log.liggghts*")):
+        with open(log, errors="replace") as f:
+            for line in f:
+                w = line.split()
+                if len(w) == 10 and w[0].isdigit():
+                    printed.add(int(w[0]))
+    steps = [int(re.search(r"ship\.(\d+)\.restart$", p).group(1)) for p in glob.glob(os.path.join(dem, "post",
+                                                                                                  "ship.*.restart"))]
+    return sorted(s for s in steps if s in printed and s > 0)
+
+
+def cut_after(path, keep):
+    """Drops the data lines of a table whose first column fails keep (comments stay)."""
+    if not os.path.isfile(path):
+        return
+    with open(path) as f:
+        lines = [l for l in f if l.startswith("#") or not l.strip() or keep(float(l.split()[0]))]
+    with open(path, "w") as f:
+        f.writelines(lines)
+
+
+def run_liggghts(dem, params, np_, resume_step, record):
+    """Runs the DEM; a signal stops every rank (mpirun's process group) and the run is
+    recorded as stopped. Returns LIGGGHTS's exit status (or 128 + the signal)."""
+    log = "log.liggghts" if resume_step == 0 else "log.liggghts.from%d" % resume_step
+    cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.liggghts", "-log", log,
+           "-var", "common", paths.COMMON_DEM, "-var", "ship_speed", repr(record["ship_speed_m_s"]),
+           "-var", "resume_step", str(resume_step)]
+    for name, value in params.items():
+        if name in case.VARIABLES and name != "common":
+            cmd += ["-var", name, value]
+    say("DEM run on %d rank(s)%s; log DEM/%s" % (np_, " from step %d" % resume_step if resume_step else "", log))
+    start = time.time()
+    proc = subprocess.Popen(cmd, cwd=dem, start_new_session=True)
+    caught = []
+
+    def stop(signum, frame):
+        caught.append(signum)
+        try:
+            os.killpg(proc.pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+    previous = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)}
+    try:
+        rc = proc.wait()
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    if caught:
+        steps = whole_restarts(dem)
+        record.update(status="stopped", stopped=time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                      resumable_from_step=steps[-1] if steps else None)
+        write_record(dem, record)
+        say("stopped by signal %d after %.0f s; all ranks ended. %s" % (
+            caught[0], time.time() - start, "Resume with: Allrun --resume (from step %d)" % steps[-1] if steps
+            else "No whole restart file yet: run again with --force"))
+        return 128 + caught[0]
+    say("DEM run done (%.0f s wall on %d ranks)" % (time.time() - start, np_))
+    return rc
+
+
+def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=False):
+    """The whole run; CaseError for bad input (nothing written), SystemExit for a failed step."""
+    if np_ < 1:
+        raise CaseError("--np %d: the number of MPI ranks must be >= 1" % np_)
     dem = os.path.join(os.path.abspath(case_dir), "DEM")
-    script = os.path.join(dem, "in.liggghts")
-    if not os.path.isfile(script):
-        sys.exit("run_ship_case: %s not found (a case folder holds DEM/in.liggghts)" % script)
-    if post_only and overrides:
-        sys.exit("run_ship_case: --post-only reads the run's inputs from DEM/post/run.json; --var cannot change them")
-    params = case.read_params(dem, overrides)
-    missing = [k for k in REQUIRED if k not in params]
-    if missing:
-        sys.exit("run_ship_case: %s lacks 'variable NAME index VALUE' lines for: %s" % (script, " ".join(missing)))
-    for k in REQUIRED:
-        if k != "packing":
-            case.number(params, k)
-    if not post_only:
-        _step(dem, "hull", [paths.PYTHON, os.path.join(paths.SCRIPTS, "make_hull.py"), "--out", "hull.stl",
-                            "--json", "hull.json", "--resolution", params.get("hull_resolution", "1")], "log.hull")
+    if (post_only or resume) and overrides:
+        raise CaseError("--%s uses the inputs recorded in DEM/post/run.json; --var cannot change them"
+                        % ("post-only" if post_only else "resume"))
+    if post_only:
+        return ice_resistance.post_process(dem)
+    if resume:
+        record = read_record(dem)
+        if not record or record.get("status") not in ("stopped", "failed", "running"):
+            raise CaseError("%s has no stopped run to resume (%s)" % (dem, "status %s" % record.get("status")
+                                                                     if record else "no post/run.json"))
+        steps = whole_restarts(dem)
+        if not steps:
+            raise CaseError("%s: no whole restart file to resume from: run again with --force" % dem)
+        params = record["parameters"]
+        resume_step, dt = steps[-1], float(params["dt"])
+        cut_after(os.path.join(dem, "post", "resistance.txt"), lambda t: t <= resume_step * dt * (1 + 1e-12))
+        kept_breaks = os.path.join(dem, "post", "broken_bonds.to%d" % resume_step)
+        shutil.copy(os.path.join(dem, "post", "broken_bonds.txt"), kept_breaks)
+        cut_after(kept_breaks, lambda s: s <= resume_step)
+        record.update(status="running", resumed=record.get("resumed", []) + [resume_step])
+        write_record(dem, record)
+        rc = run_liggghts(dem, params, record["ranks"], resume_step, record)
+        merge_breaks(dem, kept_breaks)
+    else:
+        _, params, values = load(case_dir, overrides)
+        check_geometry(values)
+        clear_output(dem, force)
+        os.makedirs(os.path.join(dem, "post"))
+        make_hull(dem, params, values)
         with open(os.path.join(dem, "hull.json")) as f:
             hull = json.load(f)["parameters"]
-        L, W = case.number(params, "sheet_length"), case.number(params, "sheet_width")
-        _step(dem, "ice sheet", [paths.PYTHON, os.path.join(paths.SCRIPTS, "make_level_ice.py"), "-o", "ice.data",
-                                 "--packing", params["packing"], "--layers", params["layers"],
-                                 "--diameter", params["diameter"], "--lx", str(L), "--ly", str(W),
-                                 "--x0", "0", "--y0", str(-0.5 * W), "--np", str(np_), "--z-bottom", "hydrostatic",
-                                 "--liggghts", paths.LIGGGHTS_ICE, "--box"]
-              + ["%g" % b for b in case_box(params, hull)] + ["--json", "ice.json"]
-              + (["--tile", "20"] if params["packing"] == "random" and min(L, W) > 30 else []), "log.ice")
-        record = record_inputs(dem, params, overrides, np_)
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE,
-               "-in", "in.liggghts", "-log", "log.liggghts", "-var", "common", paths.COMMON_DEM,
-               "-var", "ship_speed", repr(record["ship_speed_m_s"])]
-        for name, value in overrides:
-            cmd += ["-var", name, value]
-        print("run_ship_case: DEM run (%s) ..." % " ".join(cmd[3:]), flush=True)
-        start = time.time()
-        p = subprocess.run(cmd, cwd=dem)
-        if p.returncode != 0:
-            sys.exit("run_ship_case: LIGGGHTS failed (exit %d); log: %s" % (p.returncode, os.path.join(dem, "log.liggghts")))
-        print("run_ship_case: DEM run done (%.0f s wall on %d ranks)" % (time.time() - start, np_), flush=True)
-    return ice_resistance.post_process(dem)
+        report_settings(values, hull)
+        make_ice(dem, params, np_, hull)
+        choose_dt(dem, params, values, np_)
+        record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
+                  "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
+                  "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "status": "running"}
+        write_record(dem, record)
+        rc = run_liggghts(dem, params, np_, 0, record)
+    if rc >= 128:
+        sys.exit(rc)
+    if rc != 0:
+        record.update(status="failed", exit_status=rc)
+        write_record(dem, record)
+        sys.exit("run_ship_case: LIGGGHTS failed (exit %d); log: %s" % (rc, os.path.join(dem, "log.liggghts*")))
+    summary = ice_resistance.post_process(dem)
+    record.update(status="complete", completed=time.strftime("%Y-%m-%dT%H:%M:%S%z"))
+    write_record(dem, record)
+    return summary
+
+
+def merge_breaks(dem, kept):
+    """The record of broken bonds of a resumed run: the rows up to the restart, then the
+    resumed run's (fix bond/parallel starts its file anew)."""
+    path = os.path.join(dem, "post", "broken_bonds.txt")
+    with open(kept) as f:
+        rows = f.readlines()
+    if os.path.isfile(path):
+        with open(path) as f:
+            rows += [l for l in f if not l.startswith("#")]
+    with open(path, "w") as f:
+        f.writelines(rows)
+    os.remove(kept)

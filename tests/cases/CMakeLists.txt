@@ -2,5 +2,8 @@
 add_test(NAME cases.ship_smoke.run
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_smoke.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cases.ship_smoke.run PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
+add_test(NAME cases.ship_smoke.kill_and_resume
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_resume.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cases.ship_smoke.kill_and_resume PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
 
 icefoam_test_environment()
