@@ -25,17 +25,34 @@ import sys
 from icefoam import case, case_interface, paths, ship_run
 
 
+def split_vars(argv):
+    """(the arguments without the --var NAME VALUE triples, [(NAME, VALUE)]): taken apart
+    before argparse, which would read a VALUE such as -1e-4 as an option."""
+    rest, pairs, i = [], [], 0
+    while i < len(argv):
+        if argv[i] == "--var":
+            if len(argv) - i < 3:
+                sys.exit("run_ship_case: --var needs NAME VALUE")
+            pairs.append((argv[i + 1], argv[i + 2]))
+            i += 3
+        else:
+            rest.append(argv[i])
+            i += 1
+    return rest, pairs
+
+
 def main():
+    argv, overrides = split_vars(sys.argv[1:])
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("case", nargs="?")
     parser.add_argument("--np", type=int, default=int(os.environ.get("ICEFOAM_NP", "2")), help="MPI ranks (default 2)")
-    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    parser.add_argument("--var", nargs=2, metavar=("NAME", "VALUE"), help="override a case variable (repeatable)")
     parser.add_argument("--force", action="store_true", help="replace an earlier run's results")
     parser.add_argument("--resume", action="store_true", help="continue a stopped run from its last restart file")
     parser.add_argument("--post-only", action="store_true", help="only post-process an existing run")
     parser.add_argument("--no-setup", action="store_true", help="skip scripts/setup (install and build what is missing)")
     parser.add_argument("--list-variables", action="store_true", help="print the case variables (markdown) and exit")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     if args.list_variables:
         print(case_interface.markdown())
         return
@@ -46,7 +63,7 @@ def main():
     if not (args.post_only or args.no_setup) and subprocess.run([os.path.join(paths.SCRIPTS, "setup")]).returncode:
         sys.exit("run_ship_case: scripts/setup failed")
     try:
-        ship_run.run(args.case, args.np, [tuple(v) for v in args.var], args.post_only, args.force, args.resume)
+        ship_run.run(args.case, args.np, overrides, args.post_only, args.force, args.resume)
     except case.CaseError as e:
         print("run_ship_case: error: %s" % e, file=sys.stderr)
         sys.exit(2)

@@ -54,7 +54,7 @@ class Variable(object):
             raise CaseError("%s = %s: must be %s" % (name, text, self.valid()))
         if (self.lo is not None and (value < self.lo or (self.open_lo and value == self.lo))) or \
                 (self.hi is not None and value > self.hi):
-            raise CaseError("%s = %s %s: must be %s" % (name, text, self.unit, self.valid()))
+            raise CaseError("%s = %s%s: must be %s" % (name, text, " " + self.unit if self.unit else "", self.valid()))
         return int(value) if self.kind == "integer" else value
 
 

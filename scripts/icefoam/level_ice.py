@@ -83,6 +83,10 @@ def make_sheet(a):
     order = np.lexsort((out[:, 2], out[:, 1], out[:, 0]))
     out = out[order]
     box = a.box or (a.x0 - d, a.x0 + lx + d, a.y0 - d, a.y0 + ly + d, zb - d, zb + thickness + d)
+    lo, hi = out.min(axis=0) - 0.5 * d, out.max(axis=0) + 0.5 * d
+    if any(lo[k] < box[2 * k] or hi[k] > box[2 * k + 1] for k in range(3)):
+        raise ValueError("--box %s does not contain the sheet, which spans x %.4g..%.4g, y %.4g..%.4g, z %.4g..%.4g m"
+                         % (" ".join("%g" % b for b in box), lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
     title = ("level ice by make_level_ice: %s packing, %d layers, d = %g m, %g x %g m, sides %s"
              % (a.packing, n_layers, d, lx, ly, a.sides))
     ice_sheet.write_data(a.output, out, d, a.rho_ice, box, title)

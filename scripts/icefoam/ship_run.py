@@ -128,6 +128,10 @@ def check_consistency(values, where):
         if v[name] > v["run_time"]:
             errors.append("%s = %g s (%s) is longer than the run (run_time %g s): nothing would be written"
                           % (name, v[name], where[name], v["run_time"]))
+    if v["dt"] != "auto" and v["dt"] > RAYLEIGH_FRACTION * rayleigh_time(v):
+        errors.append("dt = %g s (%s) is above %g of the contacts' Rayleigh time %g s: the Hertz contacts would be "
+                      "unresolved; use dt <= %g s or dt auto" % (v["dt"], where["dt"], RAYLEIGH_FRACTION,
+                                                                 rayleigh_time(v), RAYLEIGH_FRACTION * rayleigh_time(v)))
     if "hull_stl" in v and not os.path.isfile(v["hull_stl"]):
         errors.append("hull_stl = %s (%s): no such file" % (v["hull_stl"], where["hull_stl"]))
     if errors:
@@ -264,10 +268,6 @@ def choose_dt(dem, params, values, np_):
     bond/parallel stops a run above its limit)."""
     t_r = RAYLEIGH_FRACTION * rayleigh_time(values)
     if values["dt"] != "auto":
-        if values["dt"] > t_r:
-            raise CaseError("dt = %g s is above %g of the contacts' Rayleigh time (%g s): Hertz contacts "
-                            "would be unresolved; use dt <= %g s or dt auto" % (values["dt"], RAYLEIGH_FRACTION,
-                                                                                 t_r / RAYLEIGH_FRACTION, t_r))
         say("time step %g s = %.2f of %g x the Rayleigh time (fix bond/parallel checks its own limit)"
             % (values["dt"], values["dt"] / t_r, RAYLEIGH_FRACTION))
         return
