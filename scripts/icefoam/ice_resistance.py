@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-from . import case, lindqvist, liggghts
+from . import case, hull as hull_geometry, lindqvist, liggghts, reference, stl
 
 BATCHES = 5    # batch means for the standard error of the mean
 PIECE = 10     # a piece cut out of the sheet has at least PIECE particles
@@ -199,7 +199,7 @@ def summarize(dem):
                                                   g=mat["gravity"])["total"]
     summary["inputs"] = {"run": run, "hull": hull, "ice": ice}
     plot_data = dict(t=t, stem_x=stem_x, resistance=resistance, after=after, snapshots=snapshots, bonds0=bonds0,
-                     extent=extent, params=params)
+                     extent=extent, params=params, hull_stl=os.path.join(dem, "hull.stl"))
     return summary, plot_data
 
 
@@ -233,13 +233,15 @@ def report(summary, extent, half_width):
             out.append("  %8.1f  %7d  %17.1f  %14.1f  %6d  %13d  %15s  %5s"
                        % (r["t"], r["damaged"], r["damage_ahead_of_stem_m"], r["damage_half_width_m"], r["pieces"],
                           r["largest_piece"], r.get("bonds_broken_in_tension", "-"), r.get("bonds_broken_in_shear", "-")))
-    out.append("  Lindqvist (1989): %.3g MN; Ni et al. 2020 at 5 kn in 1.5 m ice: 1.9 MN (simulation), 2.0 MN (ice tank)"
-               % (summary["lindqvist_N"] / 1e6))
+    out.append("  Lindqvist (1989): %.3g MN; %s" % (summary["lindqvist_N"] / 1e6,
+                                                 reference.describe(summary["speed_kn"], summary["thickness_m"])))
     return out
 
 
 def plot_resistance(path, summary, plot_data):
-    """The resistance history with the window, its mean and running mean, and Lindqvist's value."""
+    """The resistance history with the window (or, on a run too short for one, the time since
+    first contact), its mean, the running mean, Lindqvist's value and the published values
+    at this speed and thickness."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -251,14 +253,21 @@ def plot_resistance(path, summary, plot_data):
     ax.axvline(t_bow_in, color="gray", ls=":", label="whole bow in ice")
     if t_far_edge < t[-1]:
         ax.axvline(t_far_edge, color="gray", ls="-.", lw=0.8, label="stem l_c from the far edge")
+    mean = summary["mean_ice_resistance_N"] / 1e6
     if after.sum() >= 2:
         window = resistance[after]
-        mean, error = summary["mean_ice_resistance_N"] / 1e6, summary["mean_standard_error_N"] / 1e6
+        error = summary["mean_standard_error_N"] / 1e6
         ax.hlines(mean, t_bow_in, min(t_far_edge, t[-1]), colors="red", linestyles="--",
                   label="mean %.2f +- %.2f MN (standard error)" % (mean, error))
         ax.plot(t[after], np.cumsum(window) / np.arange(1, len(window) + 1) / 1e6, color="red", lw=0.8,
                 label="running mean since the whole bow is in")
+    else:
+        ax.hlines(mean, summary["t_first_contact_s"], t[-1], colors="red", linestyles="--",
+                  label="mean since first contact %.2f MN (no window: too short)" % mean)
     ax.axhline(empirical / 1e6, color="green", ls="-.", lw=0.8, label="Lindqvist %.2f MN" % (empirical / 1e6))
+    for (label, value), style in zip(reference.published(summary["speed_kn"], summary["thickness_m"]).items(),
+                                     ("-", "--")):
+        ax.axhline(value / 1e6, color="purple", ls=style, lw=0.8, label="%s %.1f MN" % (label, value / 1e6))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("ice resistance (MN)")
     ax.set_title("%.1f kn, %.2f m level ice" % (summary["speed_kn"], summary["thickness_m"]))
@@ -277,6 +286,8 @@ def plot_snapshots(path, summary, plot_data):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     params, snapshots, bonds0 = plot_data["params"], plot_data["snapshots"], plot_data["bonds0"]
+    waterline = hull_geometry.slice_plane(stl.read_stl(plot_data["hull_stl"]), 2, 0.0)[:, :, :2]
+    diameter = case.number(params, "diameter")
     rows = summary["crack_sequence"]["dumps"]
     gap = case.number(params, "start_gap")
     length, half_width = case.number(params, "sheet_length"), 0.5 * case.number(params, "sheet_width")
@@ -288,7 +299,10 @@ def plot_snapshots(path, summary, plot_data):
     nrows = (len(picks) + 1) // 2
     width = 6.0
     height = width * (2 * half_width + 10) / (length + gap + 10)
-    fig, axes = plt.subplots(nrows, 2, figsize=(2 * width, (height + 0.4) * nrows), squeeze=False)
+    fig, axes = plt.subplots(nrows, 2, figsize=(2 * width, (height + 0.9) * nrows), squeeze=False)
+    # marker area (points^2) of a sphere of the run's diameter at the axes' scale
+    points_per_metre = 72.0 * 0.8 * width / (length + gap + 10)
+    area = (diameter * points_per_metre) ** 2
     for ax in axes.flat[len(picks):]:
         ax.set_visible(False)
     for ax, k in zip(axes.flat, picks):
@@ -299,18 +313,26 @@ def plot_snapshots(path, summary, plot_data):
         piece = ~sheet & (size >= 2)
         loose = (size == 1) & (bonds0 > 0)
         crack = sheet & d["damaged"]
-        ax.scatter(d["x"][sheet, 0], d["x"][sheet, 1], s=0.5, c="0.7", lw=0)
-        ax.scatter(d["x"][crack, 0], d["x"][crack, 1], s=1.5, c="red", lw=0)
-        ax.scatter(d["x"][piece, 0], d["x"][piece, 1], s=1.5, c=inverse[piece] % 20, cmap="tab20", lw=0)
-        ax.scatter(d["x"][loose, 0], d["x"][loose, 1], s=1.5, c="k", lw=0)
-        ax.axvline(rows[k]["stem_x"], color="k", ls="--", lw=0.6)
+        ax.scatter(d["x"][sheet, 0], d["x"][sheet, 1], s=area, c="0.75", lw=0, label="intact sheet")
+        ax.scatter(d["x"][crack, 0], d["x"][crack, 1], s=area, c="red", lw=0, label="damaged (lost bonds)")
+        ax.scatter(d["x"][piece, 0], d["x"][piece, 1], s=area, c=inverse[piece] % 20, cmap="tab20", lw=0,
+                   label="pieces (one colour each)")
+        ax.scatter(d["x"][loose, 0], d["x"][loose, 1], s=area, c="k", lw=0, label="loose particles")
+        for seg in waterline + [rows[k]["stem_x"], 0.0]:
+            ax.plot(seg[:, 0], seg[:, 1], color="navy", lw=0.8)
         ax.set_aspect("equal")
         ax.set_xlim(-gap - 5, length + 5)
         ax.set_ylim(-half_width - 5, half_width + 5)
-        ax.set_title("t = %.1f s: %d lost bonds (red), %d pieces (coloured)"
+        ax.set_title("t = %.1f s: %d damaged particles, %d pieces; hull waterline in blue"
                      % (when, rows[k]["damaged"], rows[k]["pieces"]), fontsize=9)
+        ax.set_xlabel("x along the track (m)", fontsize=8)
+        ax.set_ylabel("y (m)", fontsize=8)
         ax.tick_params(labelsize=7)
-    fig.tight_layout()
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    legend = fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
+    for handle in legend.legend_handles if hasattr(legend, "legend_handles") else legend.legendHandles:
+        handle.set_sizes([20.0])
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
