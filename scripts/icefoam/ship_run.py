@@ -317,6 +317,12 @@ def write_record(dem, record):
     os.replace(record_path(dem) + ".new", record_path(dem))
 
 
+def inputs_key(dem, overrides):
+    """What decides a run's results: the case's input, the materials and the overrides."""
+    texts = [open(p).read() for p in (os.path.join(dem, "in.liggghts"), paths.MATERIALS)]
+    return {"in.liggghts": texts[0], "materials.in": texts[1], "overrides": [list(o) for o in overrides]}
+
+
 def clear_output(dem, force):
     """Makes room for a fresh run: refuses while an earlier run's results are there, unless force."""
     earlier = read_record(dem)
@@ -429,6 +435,12 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
     else:
         _, params, values = load(case_dir, overrides)
         check_geometry(values)
+        earlier = read_record(dem)
+        if not force and earlier and earlier.get("status") == "complete" and \
+                earlier.get("inputs") == inputs_key(dem, overrides):
+            say("DEM/post holds a complete run of these same inputs (started %s): nothing to do; its results "
+                "below (--force runs it again)" % earlier.get("started"))
+            return ice_resistance.post_process(dem)
         clear_output(dem, force)
         os.makedirs(os.path.join(dem, "post"))
         make_hull(dem, params, values)
@@ -439,7 +451,8 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
         choose_dt(dem, params, values, np_)
         record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
                   "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
-                  "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "status": "running"}
+                  "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "status": "running",
+                  "inputs": inputs_key(dem, overrides)}
         write_record(dem, record)
         rc = run_liggghts(dem, params, np_, 0, record)
     if rc >= 128:

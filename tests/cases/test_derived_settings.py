@@ -5,7 +5,9 @@
    same fraction of its limit (to the 3 digits dt is rounded to);
  - ice_thickness instead of layers: 1.5 m of 1.5 m spheres is one layer;
  - hull_stl: the parametric hull written by make_hull.py and given back as a user's STL is
-   measured from its triangles to the dimensions make_hull.py reports (1e-6 m) and runs.
+   measured from its triangles to the dimensions make_hull.py reports (1e-6 m) and runs;
+ - the same command again finds the complete run of the same inputs and does nothing
+   (exit 0, results untouched); with another input it refuses (exit 2) without --force.
 Usage: test_derived_settings.py REPO_ROOT WORK_DIR"""
 import json
 import os
@@ -24,9 +26,9 @@ shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(c
 hull_stl, hull_json = os.path.join(work, "my_hull.stl"), os.path.join(work, "my_hull.json")
 subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "make_hull.py"), "--out", hull_stl, "--json",
                 hull_json, "--resolution", "2"], check=True, capture_output=True)
-p = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py"), case, "--no-setup",
-                    "--np", "2", "--var", "dt", "auto", "--var", "run_time", "1", "--var", "ice_thickness", "1.5",
-                    "--var", "hull_stl", hull_stl], capture_output=True, text=True)
+COMMAND = ["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py"), case, "--no-setup", "--np", "2",
+           "--var", "dt", "auto", "--var", "run_time", "1", "--var", "ice_thickness", "1.5", "--var", "hull_stl", hull_stl]
+p = subprocess.run(COMMAND, capture_output=True, text=True)
 print(p.stdout[-2500:], p.stderr[-1500:])
 if p.returncode != 0:
     testing.fail("the run failed (exit %d)" % p.returncode)
@@ -55,4 +57,12 @@ testing.check(all(abs(used[k] - made[m]) < 1e-6 for k, m in (("length", "L"), ("
               "L %.3f B %.3f T %.3f" % (used["length"], used["breadth"], used["draught"]))
 testing.check(record["status"] == "complete" and os.path.isfile(os.path.join(dem, "post", "summary.json")),
               "the run completes with the user's hull")
+before = open(os.path.join(dem, "post", "resistance.txt")).read()
+again = subprocess.run(COMMAND, capture_output=True, text=True)
+testing.check(again.returncode == 0 and "nothing to do" in again.stdout and
+              open(os.path.join(dem, "post", "resistance.txt")).read() == before,
+              "the same command again: nothing to do, results untouched", "exit %d" % again.returncode)
+other = subprocess.run(COMMAND + ["--var", "speed_kn", "4"], capture_output=True, text=True)
+testing.check(other.returncode == 2 and "--force replaces it" in other.stderr, "another input without --force: refused",
+              other.stderr.strip()[-160:])
 testing.finish()
