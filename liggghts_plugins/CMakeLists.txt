@@ -21,7 +21,7 @@ foreach(kind fix compute)
 endforeach()
 
 add_library(ice_styles STATIC ${STYLE_SOURCES} register_styles.cpp bond_creation.cpp bond_evaluation.cpp
-  bond_record.cpp)
+  bond_record.cpp fatal_error.cpp)
 target_include_directories(ice_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${style_dir} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(ice_styles PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX ice_coupling)
 target_compile_options(ice_styles PRIVATE -Wall -Wno-unused-parameter)

@@ -23,7 +23,6 @@
 #include "bond_kernel.h"
 #include "bond_record.h"
 #include "domain.h"
-#include "error.h"
 #include "fix_bond_parallel.h"
 #include "update.h"
 
@@ -45,7 +44,7 @@ void FixBondParallel::apply_bonds(double dt)
   }
   int mode = 0;
   std::size_t p = evaluate_bonds(bonds_now.data(), bonds_now.size(), dt, mode);
-  if (p == bonds_now.size()) return;
+  if (p == bonds_now.size() || !fault.empty()) return;  // a fault stops the run in check_health
 
   // A bond broke. Its removal reorders the slots of its atoms, so the rest of the
   // step follows the sequential loop again from the broken bond's slot (which now
@@ -61,8 +60,8 @@ void FixBondParallel::apply_bonds(double dt)
       chunk.clear();
       collect_bonds(i, k, chunk, CHUNK);
       p = evaluate_bonds(chunk.data(), chunk.size(), dt, mode);
-    } while (p == CHUNK);
-    if (p == chunk.size()) return;
+    } while (p == CHUNK && fault.empty());
+    if (p == chunk.size() || !fault.empty()) return;
     broken = &chunk[p];
   }
 }
@@ -82,11 +81,15 @@ void FixBondParallel::collect_bonds(int &i, int &k, std::vector<BondRef> &out, s
       if (out.size() >= max) return;
       const int tag_j = partner[i][k];
       int j = atom->map(tag_j);
-      if (j < 0) {
-        char msg[256];
-        snprintf(msg, sizeof(msg), "Fix bond/parallel: bond partner %d of atom %d is not on this rank "
-                 "(ghost cutoff too short, or the atom was lost)", tag_j, tag[i]);
-        error->one(FLERR, msg);
+      if (j < 0) {  // skipped; the run stops in check_health
+        if (fault.empty()) {
+          char msg[320];
+          snprintf(msg, sizeof(msg), "Fix bond/parallel: bond partner %d of atom %d is not on its rank at step "
+                   BIGINT_FORMAT " (ghost cutoff too short, or the atom was lost: a blown-up run?)", tag_j, tag[i],
+                   update->ntimestep);
+          fault = msg;
+        }
+        continue;
       }
       if (periodic) j = domain->closest_image(i, j);
       const bool both_local = j < nlocal;
@@ -200,11 +203,12 @@ ALWAYS_INLINE int FixBondParallel::evaluate_lanes(const BondRef *e, const Contex
   if (!all(out.finite) || any(out.broken)) {
     for (nok = 0; nok < L; ++nok) {
       const BondRef &b = e[nok];
-      if (!lane_true(out.finite, nok)) {
+      if (!lane_true(out.finite, nok)) {  // the bonds from here on are left; the run stops in check_health
         char msg[256];
         snprintf(msg, sizeof(msg), "Fix bond/parallel: bond %d-%d has a non-finite load at step " BIGINT_FORMAT
                  " (time step too large?)", atom->tag[b.a], atom->tag[b.b], update->ntimestep);
-        error->one(FLERR, msg);
+        if (fault.empty()) fault = msg;
+        break;
       }
       if (lane_true(out.broken, nok)) {
         const double *h = out.rec[nok];

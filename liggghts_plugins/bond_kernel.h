@@ -66,24 +66,72 @@ template <class T> ALWAYS_INLINE Section<T> section(double radius_factor, const 
   return {R, A, I, 2.0 * I};
 }
 
+// The rotation about the bond axis by the mean spin of the two spheres over a step,
+// theta = spin_dt, and its half, as cos and sin: the half turn in the Cayley form of
+// theta/2 (angle 2 atan(theta/4), one division, no trigonometric call), the full turn
+// its square. Both are exact rotations (their angles differ from theta/2 and theta by
+// O(theta^3)): turning a vector by them keeps its length to round-off.
+template <class T> struct Turn {
+  T c, s;
+};
+template <class T> struct Turns {
+  Turn<T> full, half;
+};
+template <class T> ALWAYS_INLINE Turns<T> turns_by(const T &spin_dt)
+{
+  const T t = 0.25 * spin_dt, t2 = t * t;
+  const T inv = 1.0 / (1.0 + t2);
+  const T c = (1.0 - t2) * inv, s = (2.0 * t) * inv;
+  return {{c * c - s * s, 2.0 * (c * s)}, {c, s}};
+}
+// v, normal to n, turned about n
+template <class T> ALWAYS_INLINE V3<T> turned(const V3<T> &v, const V3<T> &n, const Turn<T> &turn)
+{
+  return turn.c * v + turn.s * cross(n, v);
+}
+
 // Carries a vector that should lie in the plane normal to n into the current
 // bond frame: drop its component along n, keep its length, then turn it about n
-// by the mean spin of the two spheres over the step (Potyondy & Cundall 2004).
-// A lane whose vector has no part normal to n keeps the projected vector.
-template <class T> ALWAYS_INLINE V3<T> rotate_into_plane(const V3<T> &v_old, const V3<T> &n, const T &spin_dt)
+// by the mean spin of the two spheres over the step (Potyondy & Cundall 2004), an
+// exact rotation (turns_by). A lane whose vector has no part normal to n keeps the
+// projected vector.
+template <class T> ALWAYS_INLINE V3<T> rotate_into_plane(const V3<T> &v_old, const V3<T> &n, const Turn<T> &turn)
 {
   const T vn = dot(v_old, n);
   const V3<T> v = v_old - vn * n;
   const T new2 = dot(v, v);
   const auto zero = new2 == 0.0;
   // rescale by sqrt(|v_old|^2 / |v_new|^2) = sqrt(1 + q); the series is exact to
-  // round-off for the tiny q of one step
+  // round-off (its first neglected term is 5 q^4 / 128) for the tiny q of one step
   const T q = vn * vn / select(zero, Lanes<T>::gather([](int) { return 1.0; }), new2);
   const auto small = q < 1e-4;
-  T s = 1.0 + q * (0.5 - 0.125 * q);
+  T s = 1.0 + q * (0.5 + q * (-0.125 + 0.0625 * q));
   if (!all(mor(small, zero))) s = select(small, s, vsqrt(1.0 + q));
-  const V3<T> turned = s * (v + spin_dt * cross(n, v));
-  return {select(zero, v.x, turned.x), select(zero, v.y, turned.y), select(zero, v.z, turned.z)};
+  const V3<T> t = turned(v, n, Turn<T>{s * turn.c, s * turn.s});
+  return {select(zero, v.x, t.x), select(zero, v.y, t.y), select(zero, v.z, t.z)};
+}
+
+// Viscous coefficients of the four bond modes at damping ratio beta (fix bond/parallel's
+// damping keyword), each 2 beta sqrt(m k) with the mode's stiffness k and the inertia m
+// that the mode moves:
+//   normal:  k_n A, the reduced mass m_a m_b / (m_a + m_b)
+//   shear:   k_s A, the reduced mass of the bond's mid-plane point, which the spins move too
+//            (1/m = 1/m_a + 1/m_b + l_a^2/I_a + l_b^2/I_b, lever arms l to the mid plane:
+//            m/7 for equal spheres in contact, not m/2)
+//   bending: k_n I, twisting: k_s J, the reduced moment of inertia I_a I_b / (I_a + I_b)
+// so that each free mode of a pair of equal spheres decays at the ratio beta.
+template <class T> struct Damping {
+  T cn, cs, cb, ct;
+};
+template <class T>
+ALWAYS_INLINE Damping<T> damping_coefficients(double beta, const T &ma, const T &mb, const T &ra, const T &rb,
+                                              const T &la, const T &lb, const T &kn, const T &ks, const Section<T> &s)
+{
+  const T m_eff = ma * mb / (ma + mb);
+  const T Ia = 0.4 * ma * ra * ra, Ib = 0.4 * mb * rb * rb, I_eff = Ia * Ib / (Ia + Ib);
+  const T m_shear = 1.0 / ((1.0 + 2.5 * (la * la) / (ra * ra)) / ma + (1.0 + 2.5 * (lb * lb) / (rb * rb)) / mb);
+  return {2.0 * beta * vsqrt(m_eff * kn * s.A), 2.0 * beta * vsqrt(m_shear * ks * s.A),
+          2.0 * beta * vsqrt(I_eff * kn * s.I), 2.0 * beta * vsqrt(I_eff * ks * s.J)};
 }
 
 enum End { END_A, END_B };  // the sphere of lower tag (a) and the other (b)
@@ -114,14 +162,18 @@ template <class T, bool DAMPED, class In, class Out> ALWAYS_INLINE void bond_ker
   const T la = ra + 0.5 * (r - ra - rb), lb = r - la;
 
   const V3<T> wa = in.omega(END_A), wb = in.omega(END_B);
-  const T spin_dt = 0.5 * (dot(wa, n) + dot(wb, n)) * dt;
+  // the histories turn with the spheres' mean spin about n; an increment, formed from
+  // the mid-step velocities, turns by half of it (a symmetric splitting: turning the
+  // increment by the whole step or not at all makes a spinning bond's vibration grow
+  // at a rate of order (omega dt)^2 theta per step)
+  const Turns<T> turn = turns_by<T>(0.5 * (dot(wa, n) + dot(wb, n)) * dt);
   const V3<T> w_rel = wb - wa;
   const T w_n = dot(w_rel, n);
   const V3<T> w_s = w_rel - w_n * n;
   const V3<T> wb_x_n = cross(wb, n), wa_x_n = cross(wa, n);
 
   // moments: dM_b = -k_n I w_rel,s dt (Eq. 16), dM_t = -k_s J (w_rel . n) dt (Eq. 15)
-  const V3<T> Mb = rotate_into_plane(in.Mb(), n, spin_dt) - (kn * s.I * dt) * w_s;
+  const V3<T> Mb = rotate_into_plane(in.Mb(), n, turn.full) - turned((kn * s.I * dt) * w_s, n, turn.half);
   const T Mt = in.Mt() - ks * s.J * w_n * dt;
   const T Mb2 = dot(Mb, Mb);
   V3<T> moment_b = Mt * n + Mb;  // bond moment on b; a gets the opposite
@@ -134,7 +186,7 @@ template <class T, bool DAMPED, class In, class Out> ALWAYS_INLINE void bond_ker
 
   // forces, elastic parts: dF_s = -k_s A v_t dt (Eq. 13), F_n = k_n A (r - L0) (Eq. 12,
   // in total form, the sum of its increments)
-  const V3<T> Fs = rotate_into_plane(in.Fs(), n, spin_dt) - (ks * s.A * dt) * vt;
+  const V3<T> Fs = rotate_into_plane(in.Fs(), n, turn.full) - turned((ks * s.A * dt) * vt, n, turn.half);
   const T Fn = kn * s.A * (r - in.rest_length());
   const T Fs2 = dot(Fs, Fs);
   V3<T> f_b = Fs - Fn * n;
@@ -151,14 +203,9 @@ template <class T, bool DAMPED, class In, class Out> ALWAYS_INLINE void bond_ker
               is_finite(Fn + Fs2 + Mb2 + Mt));
 
   if (DAMPED) {  // viscous loads of p.damping times the critical value of each mode
-    const double damping = p.damping;
-    const T ma = in.mass(END_A), mb = in.mass(END_B);
-    const T m_eff = ma * mb / (ma + mb);
-    const T Ia = 0.4 * ma * ra * ra, Ib = 0.4 * mb * rb * rb, I_eff = Ia * Ib / (Ia + Ib);
-    const T cn = 2.0 * damping * vsqrt(m_eff * kn * s.A), cs = 2.0 * damping * vsqrt(m_eff * ks * s.A);
-    const T cb = 2.0 * damping * vsqrt(I_eff * kn * s.I), ct = 2.0 * damping * vsqrt(I_eff * ks * s.J);
-    f_b = f_b - (cn * vn) * n - cs * vt;
-    moment_b = moment_b - cb * w_s - (ct * w_n) * n;
+    const Damping<T> c = damping_coefficients(p.damping, in.mass(END_A), in.mass(END_B), ra, rb, la, lb, kn, ks, s);
+    f_b = f_b - (c.cn * vn) * n - c.cs * vt;
+    moment_b = moment_b - c.cb * w_s - (c.ct * w_n) * n;
   }
   // torque of f_b about b's centre (arm -lb n) and of -f_b about a's centre (arm la n)
   const V3<T> n_x_f = cross(n, f_b);

@@ -29,6 +29,7 @@
 #include "bond_strength.h"
 #include "comm.h"
 #include "error.h"
+#include "fatal_error.h"
 #include "force.h"
 #include "memory.h"
 #include "update.h"
@@ -51,7 +52,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   youngs_modulus(-1.0), stiffness_ratio(-1.0), radius_factor(1.0),
   tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), weibull_modulus(0.0), strength_seed(1),
   gap_tolerance(0.0),
-  dt_safety(0.5), create_step(-1), max_bonds(16), record(NULL), bonds_created(false),
+  dt_safety(0.5), max_speed(-1.0), speed_bound(0.0), dt_limit(0.0), creation_overlap(-1.0), create_step(-1), max_bonds(16), record(NULL), bonds_created(false),
   max_rest_length(0.0), nbond(NULL), partner(NULL), rest(NULL), state(NULL), state_nmax(0),
   broken_tension(0.0), broken_shear(0.0), bonds_now_valid(false)
 {
@@ -82,13 +83,14 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else if (!strcmp(key, "seed")) strength_seed = force->inumeric(FLERR, val);
     else if (!strcmp(key, "gap")) gap_tolerance = force->numeric(FLERR, val);
     else if (!strcmp(key, "dt_safety")) dt_safety = force->numeric(FLERR, val);
+    else if (!strcmp(key, "max_speed")) max_speed = force->numeric(FLERR, val);
     else if (!strcmp(key, "create_at")) create_step = force->inumeric(FLERR, val);
     else if (!strcmp(key, "max_bonds")) max_bonds = force->inumeric(FLERR, val);
     else if (!strcmp(key, "broken_bonds")) record_path = val;
     else {
       std::string msg = std::string("Fix bond/parallel: unknown keyword '") + key +
         "'; valid: youngs_modulus stiffness_ratio radius_factor tensile_strength shear_strength "
-        "damping weibull_modulus seed gap dt_safety create_at max_bonds broken_bonds";
+        "damping weibull_modulus seed gap dt_safety max_speed create_at max_bonds broken_bonds";
       error->all(FLERR, msg.c_str());
     }
   }
@@ -104,12 +106,16 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   if (gap_tolerance < 0.0) error->all(FLERR, "Fix bond/parallel: gap must be >= 0");
   if (dt_safety <= 0.0 || dt_safety > 1.0) error->all(FLERR, "Fix bond/parallel: dt_safety must be in (0, 1]");
   if (max_bonds < 1) error->all(FLERR, "Fix bond/parallel: max_bonds must be >= 1");
+  if (max_speed < 0.0 && max_speed != -1.0)
+    error->all(FLERR, "Fix bond/parallel: max_speed must be > 0 (m/s), or 0 to check only for non-finite positions");
   shear_per_normal = 1.0 / stiffness_ratio;
   if (record_path) {
     record = new BrokenBondRecord(world, record_path);
-    if (comm->me == 0 && !record->is_open()) {
+    int open = comm->me == 0 ? record->is_open() : 1;
+    MPI_Bcast(&open, 1, MPI_INT, 0, world);
+    if (!open) {
       std::string msg = std::string("Fix bond/parallel: cannot open broken_bonds file '") + record_path + "'";
-      error->one(FLERR, msg.c_str());
+      error->all(FLERR, msg.c_str());
     }
   }
 
@@ -150,6 +156,26 @@ void FixBondParallel::init()
 {
   if (atom->map_style == 0)
     error->all(FLERR, "Fix bond/parallel needs 'atom_modify map array' (or hash) before the box is created");
+  set_speed_bound();
+}
+
+// max_speed, or by default a tenth of the bond material's wave speed sqrt(E / rho) at the
+// largest density of the group's atoms (1054 m/s for E = 1 GPa, rho = 900 kg/m^3): a bond
+// between spheres closing at 0.1 sqrt(E/rho) is strained by about 0.1 within the time
+// its wave crosses it, some thirty times the rupture strain of ice; no resolved motion
+// of bonded ice comes near it, an unstable integration passes it within a few steps.
+void FixBondParallel::set_speed_bound()
+{
+  if (max_speed >= 0.0) {
+    speed_bound = max_speed;
+    return;
+  }
+  double rho = 0.0, rho_all;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && atom->radius[i] > 0.0)
+      rho = std::max(rho, atom->rmass[i] / (4.0 / 3.0 * PI * std::pow(atom->radius[i], 3)));
+  MPI_Allreduce(&rho, &rho_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  speed_bound = rho_all > 0.0 ? 0.1 * std::sqrt(youngs_modulus / rho_all) : 0.0;
 }
 
 double FixBondParallel::extend_cut_ghost()
@@ -165,6 +191,7 @@ void FixBondParallel::setup(int vflag)
   if (bonds_created) check_timestep();
   bonds_now_valid = false;
   apply_bonds(0.0);  // loads at the current state; the history advances only in steps
+  check_health();
 }
 
 // Atoms migrate right after pre_exchange (and the map is cleared meanwhile): every
@@ -234,7 +261,7 @@ void FixBondParallel::create_bonds()
   if (cell <= 0.0) error->all(FLERR, "Fix bond/parallel: atoms have zero radius");
 
   for (int i = 0; i < nlocal; ++i) nbond[i] = 0.0;
-  double rest_max = 0.0;
+  double rest_max = 0.0, overlap = 0.0;
   int overflow_tag = 0;
   find_bond_pairs(atom->x, radius, tag, atom->mask, groupbit, nlocal, nall, cell, gap_tolerance,
                   [&](int i, int j, double r) {
@@ -253,6 +280,7 @@ void FixBondParallel::create_bonds()
     for (int m = 0; m < NSTATE; ++m) h[m] = 0.0;
     nbond[i] = k + 1;
     rest_max = std::max(rest_max, r);
+    overlap = std::max(overlap, 1.0 - r / (radius[i] + radius[j]));
   });
   int overflow_all;
   MPI_Allreduce(&overflow_tag, &overflow_all, 1, MPI_INT, MPI_MAX, world);
@@ -263,6 +291,7 @@ void FixBondParallel::create_bonds()
     error->all(FLERR, msg);
   }
   MPI_Allreduce(&rest_max, &max_rest_length, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&overlap, &creation_overlap, 1, MPI_DOUBLE, MPI_MAX, world);
   bonds_created = true;
   bonds_now_valid = false;
   report_bonds();
@@ -306,49 +335,139 @@ void FixBondParallel::report_bonds()
 // omega^2 <= max(sum k_trans / m, sum k_rot / I_p) with the sums over the
 // particle's bonds. dt_bond = 1/omega leaves a factor ~1.4 for the coupling of
 // neighbours (Gershgorin bound on the lattice stiffness).
+// With damping, velocity Verlet on an oscillator of damping ratio z is stable for
+// omega dt < 2 (sqrt(1 + z^2) - z), i.e. (k/m) dt^2/4 + (c/m) dt/2 < 1: linear in the
+// stiffness k and the viscous coefficient c, so it bounds the lattice as the stiffness
+// alone does. With c the sum over the particle's bonds of the coefficients that act on
+// it (translation: max(c_n, c_s); rotation: max(c_b, c_t) + c_s l^2, l = L0/2, as for
+// the stiffness) and the same factor 2 for the coupling of neighbours on both terms,
+// dt_bond = (sqrt(1 + z^2) - z) / omega with z = c / (sqrt(2) sqrt(m k)): the undamped
+// dt_bond times a factor that is 0.74 at damping 0.3 and 0.41 at damping 1 when z equals
+// the damping ratio of the modes (a pair of equal spheres: z = damping for translation).
 void FixBondParallel::check_timestep()
 {
   double *radius = atom->radius;
   double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
-  double omega2_max = 0.0;
+  double limits[2] = {1e300, 1e300};  // damped, undamped
   for (int i = 0; i < nlocal; ++i) {
-    double k_trans = 0.0, k_rot = 0.0;
+    double k_trans = 0.0, k_rot = 0.0, c_trans = 0.0, c_rot = 0.0;
     for (int k = 0; k < static_cast<int>(nbond[i]); ++k) {
       const int j = atom->map(partner[i][k]);
-      const double rj = j >= 0 ? radius[j] : radius[i];
+      const double rj = j >= 0 ? radius[j] : radius[i], mj = j >= 0 ? rmass[j] : rmass[i];
       const double L = rest[i][k * NREST + L0];
       const Section<double> s = section(radius_factor, radius[i], rj);
       const double kn = youngs_modulus / L, ks = kn / stiffness_ratio;
       const double lever = 0.5 * L;
       k_trans += std::max(kn, ks) * s.A;
       k_rot += std::max(kn * s.I, ks * s.J) + ks * s.A * lever * lever;
+      if (damping > 0.0) {
+        const double la = radius[i] + 0.5 * (L - radius[i] - rj);
+        const Damping<double> c = damping_coefficients(damping, rmass[i], mj, radius[i], rj, la, L - la, kn, ks, s);
+        c_trans += std::max(c.cn, c.cs);
+        c_rot += std::max(c.cb, c.ct) + c.cs * lever * lever;
+      }
     }
     if (k_trans == 0.0) continue;
     const double I_p = 0.4 * rmass[i] * radius[i] * radius[i];
-    omega2_max = std::max(omega2_max, std::max(k_trans / rmass[i], k_rot / I_p));
+    const double inertia[2] = {rmass[i], I_p}, stiffness[2] = {k_trans, k_rot}, viscous[2] = {c_trans, c_rot};
+    for (int q = 0; q < 2; ++q) {
+      const double omega = std::sqrt(stiffness[q] / inertia[q]);
+      const double z = viscous[q] / (std::sqrt(2.0) * std::sqrt(inertia[q] * stiffness[q]));
+      limits[0] = std::min(limits[0], (std::sqrt(1.0 + z * z) - z) / omega);
+      limits[1] = std::min(limits[1], 1.0 / omega);
+    }
   }
-  double omega2_all;
-  MPI_Allreduce(&omega2_max, &omega2_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (omega2_all == 0.0) return;
-  const double dt_bond = 1.0 / std::sqrt(omega2_all);
-  char msg[320];
+  double limits_all[2];
+  MPI_Allreduce(limits, limits_all, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (limits_all[1] == 1e300) return;
+  const double dt_bond = limits_all[0], dt_undamped = limits_all[1];
+  dt_limit = dt_bond;
+  char damped[160] = "";
+  if (damping > 0.0)
+    snprintf(damped, sizeof(damped), ", lowered for bond damping %g from the undamped %g s", damping, dt_undamped);
+  char msg[512];
   if (update->dt > dt_bond) {
     snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s exceeds the bond stability limit %g s "
-             "(sqrt(m / sum k) over the stiffest particle); use timestep <= %g", update->dt, dt_bond,
+             "(sqrt(m / sum k) over the stiffest particle%s); use timestep <= %g", update->dt, dt_bond, damped,
              dt_safety * dt_bond);
-    error->all(FLERR, msg);
+    IceError::all(lmp, FLERR, msg);
   }
   if (comm->me != 0) return;
   if (update->dt > dt_safety * dt_bond) {
-    snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s is above %g x the bond stability limit %g s",
-             update->dt, dt_safety, dt_bond);
+    snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s is above %g x the bond stability limit %g s%s",
+             update->dt, dt_safety, dt_bond, damped);
     error->warning(FLERR, msg);
   } else {
-    snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s = %.3f x the bond stability limit %g s",
-             update->dt, update->dt / dt_bond, dt_bond);
+    snprintf(msg, sizeof(msg), "Fix bond/parallel: time step %g s = %.3f x the bond stability limit %g s%s",
+             update->dt, update->dt / dt_bond, dt_bond, damped);
     error->message(FLERR, msg);
   }
+}
+
+// After every evaluation of the bonds (collective, one reduction of three numbers): stops
+// the run on every rank with the first fault a rank met (a non-finite load, a missing
+// partner), and when a group atom has a non-finite position or velocity or moves faster
+// than speed_bound, so that a blown-up integration ends with a message naming its likely
+// cause, not with LIGGGHTS's "Too many neighbor bins" or atoms leaving the box.
+void FixBondParallel::check_health()
+{
+  double **x = atom->x, **v = atom->v;
+  int *mask = atom->mask;
+  double local[3] = {fault.empty() ? 0.0 : 1.0, 0.0, 0.0}, all[3];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    if (!std::isfinite(v2 + x[i][0] + x[i][1] + x[i][2])) local[2] = 1.0;
+    else if (v2 > local[1]) local[1] = v2;
+  }
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  if (all[0] > 0.0) IceError::all(lmp, FLERR, IceError::first_of_ranks(lmp, fault));
+  if (all[2] > 0.0 || (speed_bound > 0.0 && all[1] > speed_bound * speed_bound)) stop_blown_up(all[2] > 0.0);
+}
+
+// Names the atom (the fastest, or the lowest tag with a non-finite state), where it is,
+// and the likely causes.
+void FixBondParallel::stop_blown_up(bool nonfinite)
+{
+  double **x = atom->x, **v = atom->v;
+  int *tag = atom->tag, *mask = atom->mask;
+  struct { double key; int rank; } mine = {-1e300, comm->me}, best;
+  int pick = -1;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const bool bad = !std::isfinite(v2 + x[i][0] + x[i][1] + x[i][2]);
+    if (nonfinite != bad) continue;
+    const double key = nonfinite ? -double(tag[i]) : v2;
+    if (key > mine.key || (key == mine.key && pick >= 0 && tag[i] < tag[pick])) mine.key = key, pick = i;
+  }
+  MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double info[7] = {0, 0, 0, 0, 0, 0, 0};  // tag, x, v
+  if (comm->me == best.rank && pick >= 0) {
+    info[0] = tag[pick];
+    for (int d = 0; d < 3; ++d) info[1 + d] = x[pick][d], info[4 + d] = v[pick][d];
+  }
+  MPI_Bcast(info, 7, MPI_DOUBLE, best.rank, world);
+  const double speed = std::sqrt(info[4] * info[4] + info[5] * info[5] + info[6] * info[6]);
+  char what[320], overlap[160] = "", limit[96] = "";
+  if (nonfinite)
+    snprintf(what, sizeof(what), "atom %d has a non-finite position or velocity (x = %g %g %g, v = %g %g %g)",
+             int(info[0]), info[1], info[2], info[3], info[4], info[5], info[6]);
+  else
+    snprintf(what, sizeof(what), "atom %d at (%g, %g, %g) moves at %g m/s, above max_speed %g m/s%s", int(info[0]),
+             info[1], info[2], info[3], speed, speed_bound,
+             max_speed < 0.0 ? " (default: 0.1 sqrt(E/rho) of the bonds)" : "");
+  if (dt_limit > 0.0) snprintf(limit, sizeof(limit), " (bond limit %g s, time step %g s)", dt_limit, update->dt);
+  if (creation_overlap > 0.0)
+    snprintf(overlap, sizeof(overlap), " (the largest overlap of bonded spheres at creation was %.3g %% of r_a + r_b)",
+             100.0 * creation_overlap);
+  char msg[1024];
+  snprintf(msg, sizeof(msg), "Fix bond/parallel: the run has blown up at step " BIGINT_FORMAT ": %s. Likely causes: "
+           "a time step too large for the bonds%s or for the contacts (Hertz/Rayleigh time: fix check/timestep/gran), "
+           "too much bond or contact damping for the time step, or spheres that overlapped strongly when the bonds or "
+           "contacts formed%s", update->ntimestep, what, limit, overlap);
+  IceError::all(lmp, FLERR, msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -361,6 +480,7 @@ void FixBondParallel::post_force(int)
     check_timestep();
   }
   apply_bonds(update->dt);
+  check_health();
   if (record && update->ntimestep % RECORD_FLUSH_EVERY == 0) record->flush();
 }
 
@@ -436,7 +556,7 @@ void FixBondParallel::grow_arrays(int nmax)
     // each record is one cache line: 8 doubles at a 64-byte boundary
     const std::size_t row = static_cast<std::size_t>(max_bonds) * NSTATE * sizeof(double);
     void *grown = NULL;
-    if (posix_memalign(&grown, 64, nmax * row) != 0) error->one(FLERR, "Fix bond/parallel: out of memory");
+    if (posix_memalign(&grown, 64, nmax * row) != 0) IceError::one(lmp, FLERR, "Fix bond/parallel: out of memory");
     if (state) std::memcpy(grown, state, state_nmax * row);
     free(state);
     state = static_cast<double *>(grown);
@@ -476,7 +596,8 @@ int FixBondParallel::unpack_atom(int i, const double *buf)
 {
   int m = 0;
   const int n = static_cast<int>(buf[m++]);
-  if (n > max_bonds) error->one(FLERR, "Fix bond/parallel: restart data holds more bonds per atom than max_bonds");
+  if (n > max_bonds)
+    IceError::one(lmp, FLERR, "Fix bond/parallel: restart data holds more bonds per atom than max_bonds");
   nbond[i] = n;
   for (int k = 0; k < n; ++k) {
     partner[i][k] = static_cast<int>(buf[m++]);

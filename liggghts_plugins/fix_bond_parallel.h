@@ -16,6 +16,7 @@ FixStyle(bond/parallel,FixBondParallel)
 #define LMP_FIX_BOND_PARALLEL_H
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "fix.h"
@@ -79,6 +80,10 @@ class FixBondParallel : public Fix {
   int strength_seed;         // seed of the strength factors (a function of the seed and the two tags)
   double gap_tolerance;      // bond when |x_b - x_a| <= r_a + r_b + gap
   double dt_safety;          // warn above dt_safety * dt_bond
+  double max_speed;          // keyword max_speed: stop when a group atom moves faster (-1: the default)
+  double speed_bound;        // the bound in force (0: speeds not checked)
+  double dt_limit;           // the bond stability limit found by check_timestep (0: not yet)
+  double creation_overlap;   // largest overlap of two bonded spheres at creation, over r_a + r_b (-1: unknown)
   bigint create_step;        // timestep at which bonds form (-1: first setup)
   int max_bonds;
   IceBond::BrokenBondRecord *record;  // keyword broken_bonds, else NULL
@@ -115,10 +120,14 @@ class FixBondParallel : public Fix {
   std::vector<BondRef> chunk;      // the rest of a step in which a bond broke
   bool bonds_now_valid;
   bool use_avx2;                   // run the kernel four bonds at a time (the CPU has AVX2)
+  std::string fault;               // first fault this rank met in the step (stops the run in check_health)
 
   void create_bonds();
   void report_bonds();
   void check_timestep();
+  void check_health();
+  void set_speed_bound();
+  void stop_blown_up(bool nonfinite);
   int find_slot(int i, int tag_partner) const;
   void remove_bond(int i, int k);
   int pack_atom(int i, double *buf) const;

@@ -184,6 +184,37 @@ TEST(BondKernel, StrengthFactorScalesTheStrengths)
   }
 }
 
+// Both spheres spin steadily about the bond axis, nothing else moves: the kernel only
+// turns the histories (no increments), by theta = 4e-3 a step. Over 10^5 steps their
+// lengths stay the same to round-off, 1e-16 a step (a first-order turn v + theta n x v lengthens
+// them by sqrt(1 + theta^2) a step: a factor 2.2 here) and they turn by the spin's
+// angle, 2 atan(theta/4) twice a step, within theta^3/12 a step.
+TEST(BondKernel, SteadySpinKeepsHistoryLengths)
+{
+  const double spin = 40.0, dt = 1e-4;  // theta = 4e-3
+  const V3<double> w = {spin, 0, 0};
+  const Bond<double> start = {L0, KN, 1.0, {0, {0, 3e4, 4e4}, 0, {0, -2e3, 1e3}}};
+  History<double> h = start.h;
+  Params p = params;
+  p.dt = dt;
+  const int steps = 100000;
+  for (int step = 0; step < steps; ++step) {
+    const Result<double> r =
+        bond_kernel<double, false>(Inputs<double>{sphere(zero, zero, w), sphere({L0, 0, 0}, zero, w), {L0, KN, 1.0, h}}, p);
+    h = r.h;
+  }
+  const double Fs0 = std::sqrt(dot(start.h.Fs, start.h.Fs)), Mb0 = std::sqrt(dot(start.h.Mb, start.h.Mb));
+  EXPECT_NEAR(std::sqrt(dot(h.Fs, h.Fs)) / Fs0, 1.0, 1e-10) << "|F_s| after " << steps << " steps";
+  EXPECT_NEAR(std::sqrt(dot(h.Mb, h.Mb)) / Mb0, 1.0, 1e-10) << "|M_b| after " << steps << " steps";
+  EXPECT_EQ(h.Fs.x, 0.0);
+  EXPECT_EQ(h.Mt, 0.0);
+  // the turn: angle of F_s about x against the spin's
+  const double turned = std::atan2(h.Fs.z, h.Fs.y) - std::atan2(start.h.Fs.z, start.h.Fs.y);
+  const double expected = std::remainder(steps * 4.0 * std::atan(0.25 * spin * dt), 2 * PI);
+  EXPECT_NEAR(std::remainder(turned - expected, 2 * PI), 0.0, 1e-6);
+  EXPECT_NEAR(std::remainder(expected - steps * spin * dt, 2 * PI), 0.0, steps * std::pow(spin * dt, 3) / 12);
+}
+
 namespace {
 
 // Random bonds: tilted, stretched or compressed a little, moving and spinning, with

@@ -4,7 +4,11 @@ set(PY /usr/bin/python3)
 foreach(test driver:styles_and_errors bond_pair:loads_and_rupture bond_beam:euler_bernoulli
              bond_parallel_restart:restart_and_ranks bond_record:once_per_bond
              bond_strength_spread:weibull bond_timestep:stability_limit
-             mesh_wall_forces:hull_loads floating_sheet:hydrostatic_draft)
+             mesh_wall_forces:hull_loads floating_sheet:hydrostatic_draft
+             bond_damping:mode_ratios_and_limit
+             bond_spin:energy_drift
+             bond_abort:log_and_stderr
+             bond_blowup:names_the_cause)
   string(REPLACE ":" ";" parts ${test})
   list(GET parts 0 subject)
   list(GET parts 1 check)

@@ -22,15 +22,11 @@ import numpy as np
 from icefoam import liggghts as lr
 from icefoam import testing
 
+import bonded_pair
+
 binary = sys.argv[1]
 
-PAIR = lr.PREAMBLE.format(box="-2 3 -2 2 -2 2", procs="* * *") + """
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single 0.75 0 0 units box
-set group all diameter 0.75 density 900
-group first id 1
-group second id 2
-"""
+PAIR = bonded_pair.pair()
 SHEET = lr.PREAMBLE.format(box="-1 12 -1 10 -2 3", procs="* * *") + """
 lattice hcp 0.75 origin 0 0 0
 region sheet block 0 12 0 6 -0.1 0.6 units lattice
@@ -121,7 +117,7 @@ for name, atoms, beta, f in (("pair", PAIR, 0.3, 0.95), ("pair", PAIR, 1.0, 0.45
     except lr.RunError as e:
         refused = "exceeds the bond stability limit" in str(e)
         testing.check(refused, "%s at damping %g and %g x the undamped limit: refused by the stability check"
-                      % (name, beta, f), str(e)[-600:])
+                      % (name, beta, f), "" if refused else str(e)[-600:])
         continue
     ok, e = bounded(wd)
     testing.check(ok, "%s at damping %g and %g x the undamped limit: ran, so its energy must stay bounded" % (name, beta, f),
