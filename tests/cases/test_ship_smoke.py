@@ -7,6 +7,10 @@ hull, post-processing) runs on 2 ranks in a copy of the case and breaks ice:
    tethered edges hold it without straining it);
  - the ice pushes the hull aft and up on average (the bow rides onto the ice);
  - the record of broken bonds holds every broken bond;
+ - regression: mean and maximum ice resistance, broken bonds and the final positions of a
+   few particles within the bands of tests/cases/reference/ship_smoke.json (the spread of
+   an ensemble of runs with the start moved by micrometres, scripts/bench_smoke_ensemble.py,
+   which also rewrites the reference after a deliberate change of the physics);
  - the outputs a user looks for exist: resistance.txt with a header, the plot,
    summary.json with the crack sequence, the top views, VTK files of ice and hull,
    restart files.
@@ -59,4 +63,14 @@ testing.check(len(glob.glob(os.path.join(post, "ice_*.vtk"))) > 1
 testing.check(len(glob.glob(os.path.join(post, "ship.*.restart"))) > 1, "restart files")
 testing.check(os.path.getsize(os.path.join(post, "resistance.png")) > 10000, "resistance plot")
 testing.check(os.path.getsize(os.path.join(post, "ice_snapshots.png")) > 10000, "top views of the ice")
+reference = json.load(open(os.path.join(root, "tests", "cases", "reference", "ship_smoke.json")))
+ref, bands = reference["reference"], reference["bands"]
+for key in ("mean_ice_resistance_N", "max_ice_resistance_N", "bonds_broken"):
+    testing.check(abs(summary[key] - ref[key]) <= bands[key], "regression: %s %.6g within %.4g of the reference %.6g"
+                  % (key, summary[key], bands[key], ref[key]))
+final = np.loadtxt(os.path.join(post, "final.txt"), skiprows=9, ndmin=2)
+by_id = {str(int(r[0])): r[1:4] for r in final}
+worst = max(float(np.abs(by_id[i] - np.array(x)).max()) for i, x in ref["positions_m"].items())
+testing.check(worst <= bands["position_m"], "regression: final positions of particles %s within %.3g m of the "
+              "reference (largest difference %.3g m)" % (", ".join(ref["positions_m"]), bands["position_m"], worst))
 testing.finish()
