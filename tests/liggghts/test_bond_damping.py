@@ -40,16 +40,6 @@ timestep {dt}
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 1e12 shear_strength 1e12 gap 0.0075 dt_safety 1 damping {beta}
 fix integ all nve/sphere
 """
-RANDOM = """
-variable vx atom normal(0,0.005,15485863)
-variable vy atom normal(0,0.005,32452843)
-variable vz atom normal(0,0.005,49979687)
-velocity all set v_vx v_vy v_vz
-compute spin all erotate/sphere
-variable energy equal ke+c_spin+f_bonds[5]
-fix log all print 10 "$(step) ${{energy}}" file energy.txt screen no
-run {steps}
-"""
 
 
 def limit(atoms, beta):
@@ -111,7 +101,7 @@ def bounded(wd):
 
 
 for name, atoms, beta, f in (("pair", PAIR, 0.3, 0.95), ("pair", PAIR, 1.0, 0.45), ("sheet", SHEET, 1.0, 0.45)):
-    script = atoms + BONDS.format(dt="%.6g" % (f * undamped[name]), beta=beta) + RANDOM.format(steps=3000)
+    script = atoms + BONDS.format(dt="%.6g" % (f * undamped[name]), beta=beta) + bonded_pair.kicked_energy_log(10, 3000)
     try:
         wd, out = lr.run(binary, script)
     except lr.RunError as e:
@@ -125,7 +115,7 @@ for name, atoms, beta, f in (("pair", PAIR, 0.3, 0.95), ("pair", PAIR, 1.0, 0.45
 
 for (name, beta), dt in sorted(damped.items()):
     atoms = PAIR if name == "pair" else SHEET
-    wd, _ = lr.run(binary, atoms + BONDS.format(dt="%.6g" % (0.99 * dt), beta=beta) + RANDOM.format(steps=3000))
+    wd, _ = lr.run(binary, atoms + BONDS.format(dt="%.6g" % (0.99 * dt), beta=beta) + bonded_pair.kicked_energy_log(10, 3000))
     ok, e = bounded(wd)
     testing.check(ok, "%s at damping %g and 0.99 x its damped limit: energy finite, never above its start" % (name, beta),
                   "energy from %.4g to at most %.4g J, at the end %.4g J" % (e[0], np.nanmax(e), e[-1]))

@@ -21,6 +21,7 @@ import tempfile
 
 import numpy as np
 
+import bonded_pair
 from icefoam import liggghts as lr
 from icefoam import testing
 
@@ -51,17 +52,9 @@ atom_modify sort 0 0
 timestep {dt}
 fix bonds all bond/parallel youngs_modulus 1e9 stiffness_ratio 2.5 tensile_strength 1e12 shear_strength 1e12 gap 0.0075 dt_safety 1
 fix integ all nve/sphere
-variable vx atom normal(0,0.005,15485863)
-variable vy atom normal(0,0.005,32452843)
-variable vz atom normal(0,0.005,49979687)
-velocity all set v_vx v_vy v_vz
-compute spin all erotate/sphere
-variable energy equal ke+c_spin+f_bonds[5]
-fix log all print {every} "$(time) ${{energy}}" file energy.txt screen no
-run {steps}
 """
 
-_, out = lr.run(binary, SCRIPT.format(dt=1.0, every=1, steps=1), expect_fail=True)
+_, out = lr.run(binary, SCRIPT.format(dt=1.0) + bonded_pair.kicked_energy_log(1, 1, "$(time)"), expect_fail=True)
 found = re.search(r"exceeds the bond stability limit ([0-9.eE+-]+) s", out)
 if not found:
     testing.fail("a time step of 1 s was not refused with the bond stability message:\n" + out[-1500:])
@@ -74,7 +67,7 @@ print("|---|---|---|---|---|")
 for f in FRACTIONS:
     dt = f * dt_bond
     steps = int(round(DURATION / dt))
-    wd, _ = lr.run(binary, SCRIPT.format(dt="%.6g" % dt, every=max(1, steps // 2000), steps=steps))
+    wd, _ = lr.run(binary, SCRIPT.format(dt="%.6g" % dt) + bonded_pair.kicked_energy_log(max(1, steps // 2000), steps, "$(time)"))
     t, e = lr.read_table(os.path.join(wd, "energy.txt")).T
     e0 = e[0]
     deviation = np.abs(e - e0).max() / e0
