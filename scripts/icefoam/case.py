@@ -70,6 +70,7 @@ VARIABLES = {
     "ice_thickness": V("m", "sheet thickness; sets layers (random: layers x diameter, hcp: "
                        "diameter (1 + (layers - 1) sqrt(2/3)))", lo=0, hi=20, open_lo=True),
     "packing": V("", "random (the paper's, grown in LIGGGHTS) or hcp", "choice", choices=("random", "hcp")),
+    "packing_seed": V("", "seed of the random packing (ensemble members differ by it)", "integer", 1, 1e9),
     "sheet_length": V("m", "sheet length along the track; ice edge at x = 0", lo=0, hi=2000, open_lo=True),
     "sheet_width": V("m", "sheet width across the track; wider than the ship", lo=0, hi=2000, open_lo=True),
     "start_gap": V("m", "stem (at the waterline) to the ice edge at t = 0", lo=0, hi=1000),

@@ -205,7 +205,8 @@ def make_ice(dem, params, np_, hull):
                             "--diameter", params["diameter"], "--lx", str(L), "--ly", str(W),
                             "--x0", "0", "--y0", str(-0.5 * W), "--np", str(np_), "--z-bottom", "hydrostatic",
                             "--rho-ice", params["rho_ice"], "--rho-water", params["rho_water"],
-                            "--gap", params["bond_gap"], "--liggghts", paths.LIGGGHTS_ICE, "--box"]
+                            "--gap", params["bond_gap"], "--seed", params.get("packing_seed", "1"),
+                            "--liggghts", paths.LIGGGHTS_ICE, "--box"]
          + ["%g" % b for b in case_box(params, hull)] + ["--json", "ice.json"]
          + (["--tile", "20"] if params["packing"] == "random" and min(L, W) > 30 else []), "log.ice")
 

@@ -11,6 +11,9 @@ set_tests_properties(cases.bad_inputs.catalogue PROPERTIES TIMEOUT 300 LABELS "c
 add_test(NAME cases.ship_smoke.derived_settings
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_derived_settings.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cases.ship_smoke.derived_settings PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS "cases;mpi")
+add_test(NAME cases.matrix.smoke_validation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_matrix.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cases.matrix.smoke_validation PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
 add_test(NAME cases.variables.page_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_case_variables_page.py)
 set_tests_properties(cases.variables.page_current PROPERTIES TIMEOUT 30 LABELS "cases")
 

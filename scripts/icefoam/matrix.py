@@ -1,0 +1,288 @@
+"""The paper's case matrix (Ni et al. 2020: validation 1.5 m ice at 3 and 5 kn; speed study
+3, 5, 7 kn in 1.5 m ice; thickness study 0.75, 1.5, 2.25 m at 5 kn) run at a chosen fluid
+level and resolution with an ensemble of packings, members side by side as the cores
+allow, resuming where it stopped, and the regression report gathered from the results:
+summary.json (per case: mean and maximum ice resistance after the whole bow is in the
+ice, their ensemble means and standard errors, wall time, cores, commit), report.md and
+the figures of resistance against speed and thickness beside the published and the
+empirical values."""
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from . import case, lindqvist, materials, paths, reference, report
+
+STUDIES = {"validation": [(3.0, 1.5), (5.0, 1.5)],
+           "speed": [(3.0, 1.5), (5.0, 1.5), (7.0, 1.5)],
+           "thickness": [(5.0, 0.75), (5.0, 1.5), (5.0, 2.25)]}
+# base case of each resolution: paper = the paper's spheres and sheet; smoke = the CI case
+# (1.5 m spheres, one HCP layer: only 1.5 m ice, a few seconds), to test the machinery
+RESOLUTIONS = {"paper": "ship_5kn_1.5m", "smoke": "ship_smoke"}
+LEVELS = ("still",)          # frozen and live: the coupling of issue 14
+
+
+def entries(studies):
+    """The distinct (speed_kn, thickness_m) of the studies, in order."""
+    seen = []
+    for s in studies:
+        for e in STUDIES[s]:
+            if e not in seen:
+                seen.append(e)
+    return seen
+
+
+def label(speed_kn, thickness):
+    return "%gkn_%gm" % (speed_kn, thickness)
+
+
+def overrides(resolution, speed_kn, thickness, member):
+    """The --var pairs of one member: speed, thickness, packing seed and, at paper resolution,
+    a run long enough for the averaging window (the stem one l_c from the far edge, plus
+    0.5 s)."""
+    base = case.read_variables(os.path.join(paths.CASES, RESOLUTIONS[resolution], "DEM", "in.liggghts"))
+    pairs = [("speed_kn", "%g" % speed_kn), ("ice_thickness", "%g" % thickness), ("packing_seed", str(member + 1))]
+    if resolution == "paper":
+        m = materials.DEFAULT
+        l_c = lindqvist.characteristic_length(thickness, m["flexural_modulus"], m["flexural_poisson"], m["rho_water"],
+                                              m["gravity"])
+        t_end = (float(base["start_gap"]) + float(base["sheet_length"]) - l_c) / (speed_kn * case.KNOT) + 0.5
+        pairs.append(("run_time", "%.1f" % t_end))
+    return pairs
+
+
+def member_dir(out, speed_kn, thickness, member):
+    return os.path.join(out, label(speed_kn, thickness), "m%d" % member)
+
+
+def command(out, resolution, speed_kn, thickness, member, np_):
+    """The run_ship_case.py command of a member: fresh, resumed or none (already complete)."""
+    folder = member_dir(out, speed_kn, thickness, member)
+    dem = os.path.join(folder, "DEM")
+    base = [paths.PYTHON, os.path.join(paths.SCRIPTS, "run_ship_case.py"), folder, "--no-setup"]
+    record = None
+    if os.path.isfile(os.path.join(dem, "post", "run.json")):
+        with open(os.path.join(dem, "post", "run.json")) as f:
+            record = json.load(f)
+    if record and record.get("status") == "complete":
+        return None
+    if record and record.get("status") in ("stopped", "running") and record.get("resumable_from_step", True):
+        return base + ["--resume"]
+    if not os.path.isdir(dem):
+        shutil.copytree(os.path.join(paths.CASES, RESOLUTIONS[resolution], "DEM"), dem,
+                        ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+    return base + ["--force", "--np", str(np_)] + sum((["--var", n, v] for n, v in
+                                                       overrides(resolution, speed_kn, thickness, member)), [])
+
+
+def run(out, level, resolution, studies, members, np_, jobs):
+    """Runs every member not yet complete, jobs at a time; returns the failed members."""
+    if level not in LEVELS:
+        raise case.CaseError("fluid level %s: only %s is built (frozen and live need the coupling, issue 14)"
+                             % (level, ", ".join(LEVELS)))
+    if resolution == "smoke" and any(h != 1.5 for _, h in entries(studies)):
+        raise case.CaseError("the smoke resolution (one layer of 1.5 m spheres) makes only 1.5 m ice: "
+                             "leave out the thickness study")
+    queue = [(v, h, k) for v, h in entries(studies) for k in range(members)]
+    running, failed, caught = [], [], []
+
+    def stop(signum, frame):    # each member's runner stops its ranks and records a resumable stop
+        caught.append(signum)
+        queue.clear()
+        for _, p, _ in running:
+            p.send_signal(signal.SIGTERM)
+    previous = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        failed = _run_queue(out, resolution, np_, jobs, queue, running)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    if caught:
+        print("matrix: stopped by signal %d; run the same command again to resume" % caught[0], flush=True)
+        sys.exit(128 + caught[0])
+    return failed
+
+
+def _run_queue(out, resolution, np_, jobs, queue, running):
+    failed = []
+    while queue or running:
+        while queue and len(running) < jobs:
+            v, h, k = queue.pop(0)
+            cmd = command(out, resolution, v, h, k, np_)
+            if cmd is None:
+                print("matrix: %s member %d complete" % (label(v, h), k), flush=True)
+                continue
+            log = open(os.path.join(member_dir(out, v, h, k), "log.run_ship_case"), "a")
+            print("matrix: %s member %d: %s" % (label(v, h), k, " ".join(cmd[3:])), flush=True)
+            running.append(((v, h, k), subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT), log))
+        time.sleep(1.0)
+        for item in list(running):
+            (v, h, k), p, log = item
+            if p.poll() is not None:
+                log.close()
+                running.remove(item)
+                print("matrix: %s member %d finished (exit %d)" % (label(v, h), k, p.returncode), flush=True)
+                if p.returncode != 0:
+                    failed.append((v, h, k))
+    return failed
+
+
+def gather(out, studies, members):
+    """Per case: the members' summaries and their ensemble statistics."""
+    cases = []
+    for v, h in entries(studies):
+        found = []
+        for k in range(members):
+            dem = os.path.join(member_dir(out, v, h, k), "DEM")
+            try:
+                with open(os.path.join(dem, "post", "summary.json")) as f:
+                    s = json.load(f)
+                with open(os.path.join(dem, "post", "run.json")) as f:
+                    r = json.load(f)
+            except OSError:
+                continue
+            if r.get("status") != "complete":
+                continue
+            wall = time.mktime(time.strptime(r["completed"][:19], "%Y-%m-%dT%H:%M:%S")) - \
+                time.mktime(time.strptime(r["started"][:19], "%Y-%m-%dT%H:%M:%S"))
+            found.append({"member": k, "mean_ice_resistance_N": s["mean_ice_resistance_N"],
+                          "max_ice_resistance_N": s["max_ice_resistance_N"],
+                          "mean_standard_error_N": s.get("mean_standard_error_N"), "bonds_broken": s["bonds_broken"],
+                          "window": "half_window_means_N" in s, "basis": s["basis"], "thickness_m": s["thickness_m"],
+                          "lindqvist_N": s["lindqvist_N"], "wall_s": wall, "cores": r["ranks"],
+                          "commit": r["commit"]})
+        if not found:
+            cases.append({"speed_kn": v, "thickness_m": h, "members": []})
+            continue
+        means = np.array([m["mean_ice_resistance_N"] for m in found])
+        maxima = np.array([m["max_ice_resistance_N"] for m in found])
+        n = len(found)
+        cases.append({"speed_kn": v, "thickness_m": h, "members": found, "n": n,
+                      "mean_ice_resistance_N": float(means.mean()),
+                      "mean_standard_error_N": float(means.std(ddof=1) / math.sqrt(n)) if n > 1 else
+                      found[0]["mean_standard_error_N"],
+                      "max_ice_resistance_N": float(maxima.mean()),
+                      "max_standard_error_N": float(maxima.std(ddof=1) / math.sqrt(n)) if n > 1 else None,
+                      "water_resistance_N": None,
+                      "lindqvist_N": found[0]["lindqvist_N"], "published_N": reference.published(v, h),
+                      "wall_s": float(np.mean([m["wall_s"] for m in found])), "cores": found[0]["cores"],
+                      "commit": found[0]["commit"], "all_windows": all(m["window"] for m in found)})
+    return cases
+
+
+def trends(cases):
+    """The paper's trends as numbers: a straight line through the mean against speed (slope,
+    R^2) at 1.5 m, and the rise of mean and maximum from the thinnest to the thickest ice at 5 kn."""
+    out = {}
+    speed = [c for c in cases if c["thickness_m"] == 1.5 and c.get("n")]
+    if len(speed) >= 3:
+        v = np.array([c["speed_kn"] for c in speed])
+        r = np.array([c["mean_ice_resistance_N"] for c in speed])
+        slope, intercept = np.polyfit(v, r, 1)
+        fit = slope * v + intercept
+        out["mean_against_speed"] = {"slope_N_per_kn": float(slope), "r_squared":
+                                     float(1 - np.sum((r - fit) ** 2) / np.sum((r - r.mean()) ** 2))}
+    thick = sorted((c for c in cases if c["speed_kn"] == 5.0 and c.get("n")), key=lambda c: c["thickness_m"])
+    if len(thick) >= 2:
+        out["rise_thinnest_to_thickest"] = {
+            "thickness_m": [thick[0]["thickness_m"], thick[-1]["thickness_m"]],
+            "mean_ratio": thick[-1]["mean_ice_resistance_N"] / thick[0]["mean_ice_resistance_N"],
+            "max_ratio": thick[-1]["max_ice_resistance_N"] / thick[0]["max_ice_resistance_N"]}
+    return out
+
+
+def plot(path, cases, x_key, fixed_key, fixed_value, xlabel):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = sorted((c for c in cases if c[fixed_key] == fixed_value and c.get("n")), key=lambda c: c[x_key])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if rows:
+        x = [c[x_key] for c in rows]
+        ax.errorbar(x, [c["mean_ice_resistance_N"] / 1e6 for c in rows],
+                    yerr=[(c["mean_standard_error_N"] or 0) / 1e6 for c in rows], fmt="o-", capsize=3,
+                    label="mean (DEM, %s member(s))" % ", ".join(str(c["n"]) for c in rows))
+        ax.errorbar(x, [c["max_ice_resistance_N"] / 1e6 for c in rows],
+                    yerr=[(c["max_standard_error_N"] or 0) / 1e6 for c in rows], fmt="s--", capsize=3,
+                    label="maximum (DEM)")
+        ax.plot(x, [c["lindqvist_N"] / 1e6 for c in rows], "g-.", label="Lindqvist (1989)")
+        for c in rows:
+            for name, value in c["published_N"].items():
+                ax.plot([c[x_key]], [value / 1e6], "k*" if "simulation" in name else "kx", ms=9)
+        ax.plot([], [], "k*", label="Ni et al. 2020, simulation")
+        ax.plot([], [], "kx", label="ice tank (full scale)")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("ice resistance (MN)")
+    ax.set_title("%s = %g" % (fixed_key.replace("_", " "), fixed_value))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_report(folder, cases, level, resolution):
+    """summary.json, report.md and the two figures in folder."""
+    os.makedirs(folder, exist_ok=True)
+    found = trends(cases)
+    with open(os.path.join(folder, "summary.json"), "w") as f:
+        json.dump({"level": level, "resolution": resolution, "written_by": report.provenance(), "cases": cases,
+                   "trends": found}, f, indent=1)
+    plot(os.path.join(folder, "resistance_vs_speed.png"), cases, "speed_kn", "thickness_m", 1.5, "speed (kn)")
+    plot(os.path.join(folder, "resistance_vs_thickness.png"), cases, "thickness_m", "speed_kn", 5.0,
+         "ice thickness (m)")
+    lines = ["# Regression against published resistance (%s level, %s resolution)" % (level, resolution), "",
+             report.provenance(), "",
+             "| speed (kn) | ice (m) | members | mean (MN) | +- | max (MN) | Lindqvist (MN) | published (MN) "
+             "| window | wall (s) | cores |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in cases:
+        if not c.get("n"):
+            lines.append("| %g | %g | 0 | - | - | - | - | - | - | - | - |" % (c["speed_kn"], c["thickness_m"]))
+            continue
+        lines.append("| %g | %g | %d | %.3g | %.2g | %.3g | %.3g | %s | %s | %.0f | %d |" % (
+            c["speed_kn"], c["thickness_m"], c["n"], c["mean_ice_resistance_N"] / 1e6,
+            (c["mean_standard_error_N"] or 0) / 1e6, c["max_ice_resistance_N"] / 1e6, c["lindqvist_N"] / 1e6,
+            ", ".join("%.1f" % (v / 1e6) for v in c["published_N"].values()) or "-",
+            "yes" if c["all_windows"] else "no: since contact", c["wall_s"], c["cores"]))
+    lines += ["", "Water resistance: none at the still-water level (the hull CFD runs on its own: "
+              "docs/validation/hull_cfd_grid_study.md).", "", "![against speed](resistance_vs_speed.png) "
+              "![against thickness](resistance_vs_thickness.png)", "", "## Where we agree and where we do not", ""]
+    lines += statements(cases, found)
+    with open(os.path.join(folder, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def statements(cases, found):
+    """Plain sentences comparing the results with the paper, from the numbers."""
+    out = []
+    for c in cases:
+        for name, value in c.get("published_N", {}).items():
+            if c.get("n"):
+                gap = c["mean_ice_resistance_N"] / value - 1
+                out.append("- %g kn, %g m: the mean is %.0f %% %s %s (%.3g against %.3g MN)%s." % (
+                    c["speed_kn"], c["thickness_m"], abs(100 * gap), "below" if gap < 0 else "above", name,
+                    c["mean_ice_resistance_N"] / 1e6, value / 1e6,
+                    "" if c["all_windows"] else "; the runs are too short for the averaging window"))
+    if "mean_against_speed" in found:
+        t = found["mean_against_speed"]
+        out.append("- Against speed the paper finds an almost linear rise; a straight line through our means has "
+                   "slope %.3g MN/kn and R^2 = %.2f." % (t["slope_N_per_kn"] / 1e6, t["r_squared"]))
+    if "rise_thinnest_to_thickest" in found:
+        t = found["rise_thinnest_to_thickest"]
+        out.append("- From %g to %g m ice the mean rises %.2f times and the maximum %.2f times (the paper: sharply, "
+                   "the maximum more than the mean)." % (t["thickness_m"][0], t["thickness_m"][1], t["mean_ratio"],
+                                                        t["max_ratio"]))
+    if not out:
+        out.append("- No case of the matrix has results yet.")
+    return out
+
+
+def main_summary(out, failed):
+    if failed:
+        print("matrix: %d member(s) failed: %s (logs: <member>/log.run_ship_case)" % (
+            len(failed), ", ".join("%s m%d" % (label(v, h), k) for v, h, k in failed)), file=sys.stderr)
