@@ -126,6 +126,20 @@ p = subprocess.run(RUNNER + [os.path.join(work, "no_case"), "--no-setup"], captu
 testing.check(p.returncode == 2 and "DEM/in.liggghts not found" in p.stderr, "runner refuses a folder without a case",
               p.stderr.strip()[-160:])
 
+# past fix bond/parallel's damped stability limit (bond damping 1 at dt 1e-4 s): found when the
+# DEM starts, in a fresh folder; the run stops with the fix's message on stderr, is recorded
+# as failed and writes no summary
+fresh = os.path.join(work, "fresh")
+shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(fresh, "DEM"),
+                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+p = subprocess.run(RUNNER + [fresh, "--no-setup", "--var", "bond_damping", "1"], capture_output=True, text=True,
+                   timeout=300)
+record = json.load(open(os.path.join(fresh, "DEM", "post", "run.json")))
+testing.check(p.returncode != 0 and "exceeds the bond stability limit" in p.stderr and record["status"] == "failed"
+              and not os.path.exists(os.path.join(fresh, "DEM", "post", "summary.json")),
+              "a time step past the damped bond limit stops the run: message on stderr, run.json failed, no summary",
+              "(exit %d) %s" % (p.returncode, [l for l in p.stderr.splitlines() if "ERROR" in l][:1]))
+
 # the tools
 TOOLS = [
     ("mesh_hull.py refuses an inside-out STL",
