@@ -11,7 +11,7 @@ diameter d over a rectangle Lx x Ly, in N layers.
           within the overlap tolerance are removed). Thickness N d. The
           particle count is an outcome: the first round places seeds for a
           packing fraction of 0.50, later rounds add what still fits (details:
-          scripts/level_ice/random_packing.py). About 15 s CPU for 10 x 10 m,
+          scripts/icefoam/random_packing.py). About 15 s CPU for 10 x 10 m,
           2 layers; cost grows with the area: use --tile for large sheets
           (one periodic tile packed, then repeated) and --np for MPI.
   hcp     hexagonal close packing, basal planes horizontal, N layers ABAB...;
