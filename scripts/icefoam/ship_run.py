@@ -254,7 +254,7 @@ run 0
     os.makedirs(os.path.join(work, "post"))
     cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.dt_check", "-log",
            "log.dt_check"] + sum((["-var", k, v] for k, v in params.items()), [])
-    p = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+    p = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace")
     m = re.search(r"bond stability limit ([0-9.eE+-]+) s", p.stdout + p.stderr)
     if p.returncode != 0 or not m:
         raise CaseError("the time-step check (fix bond/parallel on the sheet, %s) failed:\n%s"

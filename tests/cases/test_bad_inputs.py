@@ -116,13 +116,13 @@ RUNNER_CASES = [
 ]
 before = tree(case)
 for label, args, expect in RUNNER_CASES:
-    p = subprocess.run(RUNNER + [case, "--no-setup"] + args, capture_output=True, text=True, timeout=120)
+    p = subprocess.run(RUNNER + [case, "--no-setup"] + args, capture_output=True, text=True, errors="replace", timeout=120)
     message = (p.stdout + p.stderr).strip().splitlines()
     testing.check(p.returncode == 2 and expect in p.stderr and tree(case) == before,
                   "runner refuses %s, loses nothing" % label, "(exit %d) %s" % (p.returncode,
                                                                    message[-1][:160] if message else ""))
 
-p = subprocess.run(RUNNER + [os.path.join(work, "no_case"), "--no-setup"], capture_output=True, text=True)
+p = subprocess.run(RUNNER + [os.path.join(work, "no_case"), "--no-setup"], capture_output=True, text=True, errors="replace")
 testing.check(p.returncode == 2 and "DEM/in.liggghts not found" in p.stderr, "runner refuses a folder without a case",
               p.stderr.strip()[-160:])
 
@@ -132,7 +132,7 @@ testing.check(p.returncode == 2 and "DEM/in.liggghts not found" in p.stderr, "ru
 fresh = os.path.join(work, "fresh")
 shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(fresh, "DEM"),
                 ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
-p = subprocess.run(RUNNER + [fresh, "--no-setup", "--var", "bond_damping", "1"], capture_output=True, text=True,
+p = subprocess.run(RUNNER + [fresh, "--no-setup", "--var", "bond_damping", "1"], capture_output=True, text=True, errors="replace",
                    timeout=300)
 record = json.load(open(os.path.join(fresh, "DEM", "post", "run.json")))
 testing.check(p.returncode != 0 and "exceeds the bond stability limit" in p.stderr and record["status"] == "failed"
@@ -154,7 +154,7 @@ TOOLS = [
      "breadth"),
 ]
 for label, cmd, expect in TOOLS:
-    p = subprocess.run([PY] + cmd, capture_output=True, text=True, timeout=120)
+    p = subprocess.run([PY] + cmd, capture_output=True, text=True, errors="replace", timeout=120)
     written = [n for n in ("x.data", "h.stl", "cfd") if os.path.exists(os.path.join(work, n))]
     testing.check(p.returncode != 0 and expect in p.stderr and not written, label,
                   "(exit %d) %s" % (p.returncode, p.stderr.strip()[-160:]))

@@ -28,7 +28,7 @@ subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "make_hull.py"
                 hull_json, "--resolution", "2"], check=True, capture_output=True)
 COMMAND = ["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py"), case, "--no-setup", "--np", "2",
            "--var", "dt", "auto", "--var", "run_time", "1", "--var", "ice_thickness", "1.5", "--var", "hull_stl", hull_stl]
-p = subprocess.run(COMMAND, capture_output=True, text=True)
+p = subprocess.run(COMMAND, capture_output=True, text=True, errors="replace")
 print(p.stdout[-2500:], p.stderr[-1500:])
 if p.returncode != 0:
     testing.fail("the run failed (exit %d)" % p.returncode)
@@ -58,11 +58,11 @@ testing.check(all(abs(used[k] - made[m]) < 1e-6 for k, m in (("length", "L"), ("
 testing.check(record["status"] == "complete" and os.path.isfile(os.path.join(dem, "post", "summary.json")),
               "the run completes with the user's hull")
 before = open(os.path.join(dem, "post", "resistance.txt")).read()
-again = subprocess.run(COMMAND, capture_output=True, text=True)
+again = subprocess.run(COMMAND, capture_output=True, text=True, errors="replace")
 testing.check(again.returncode == 0 and "nothing to do" in again.stdout and
               open(os.path.join(dem, "post", "resistance.txt")).read() == before,
               "the same command again: nothing to do, results untouched", "exit %d" % again.returncode)
-other = subprocess.run(COMMAND + ["--var", "speed_kn", "4"], capture_output=True, text=True)
+other = subprocess.run(COMMAND + ["--var", "speed_kn", "4"], capture_output=True, text=True, errors="replace")
 testing.check(other.returncode == 2 and "--force replaces it" in other.stderr, "another input without --force: refused",
               other.stderr.strip()[-160:])
 testing.finish()

@@ -19,7 +19,7 @@ root, work = sys.argv[1], os.path.join(sys.argv[2], "matrix")
 shutil.rmtree(work, ignore_errors=True)
 CMD = ["/usr/bin/python3", os.path.join(root, "scripts", "run_matrix.py"), "--resolution", "smoke", "--studies",
        "validation", "--members", "1", "--np", "2", "--out", work]
-p = subprocess.run(CMD, capture_output=True, text=True)
+p = subprocess.run(CMD, capture_output=True, text=True, errors="replace")
 print(p.stdout[-1500:], p.stderr[-1500:])
 testing.check(p.returncode == 0, "the matrix runs", "exit %d" % p.returncode)
 summary = json.load(open(os.path.join(work, "report", "summary.json")))
@@ -37,13 +37,13 @@ testing.check(all(os.path.getsize(os.path.join(work, "report", f)) > 1000 for f 
               "report.md and the two figures are written")
 started = [json.load(open(os.path.join(work, d, "m0", "DEM", "post", "run.json")))["started"]
            for d in ("3kn_1.5m", "5kn_1.5m")]
-again = subprocess.run(CMD, capture_output=True, text=True)
+again = subprocess.run(CMD, capture_output=True, text=True, errors="replace")
 testing.check(again.returncode == 0 and again.stdout.count("complete") == 2 and started ==
               [json.load(open(os.path.join(work, d, "m0", "DEM", "post", "run.json")))["started"]
                for d in ("3kn_1.5m", "5kn_1.5m")], "the same command again runs nothing (members complete)")
 testing.check(json.load(open(os.path.join(work, "report", "summary.json")))["cases"] == summary["cases"],
               "... and reports the same numbers")
-bad = subprocess.run(CMD + ["--level", "live"], capture_output=True, text=True)
+bad = subprocess.run(CMD + ["--level", "live"], capture_output=True, text=True, errors="replace")
 testing.check(bad.returncode != 0 and "only still is built" in bad.stderr, "an unbuilt fluid level is refused",
               bad.stderr.strip()[-120:])
 testing.finish()

@@ -38,13 +38,13 @@ def fresh(name):
 
 
 whole = fresh("uninterrupted")
-p = subprocess.run(RUNNER + [whole] + VARS, capture_output=True, text=True)
+p = subprocess.run(RUNNER + [whole] + VARS, capture_output=True, text=True, errors="replace")
 if p.returncode != 0:
     testing.fail("the uninterrupted run failed (exit %d): %s" % (p.returncode, p.stderr[-2000:]))
 
 case = fresh("killed")
 log = os.path.join(case, "DEM", "log.liggghts")
-runner = subprocess.Popen(RUNNER + [case] + VARS, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+runner = subprocess.Popen(RUNNER + [case] + VARS, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
 deadline = time.time() + 300
 while time.time() < deadline and runner.poll() is None:
     if os.path.isfile(log) and any(l.split()[:1] == ["10000"] and len(l.split()) == 10 for l in open(log)):
@@ -57,7 +57,7 @@ testing.check(runner.returncode == 128 + signal.SIGTERM, "SIGTERM ends the runne
               "exit %s" % runner.returncode)
 time.sleep(1)
 dem = os.path.join(case, "DEM")
-ranks = [pid for pid in subprocess.run(["pgrep", "-f", "liggghts-ice"], capture_output=True, text=True).stdout.split()
+ranks = [pid for pid in subprocess.run(["pgrep", "-f", "liggghts-ice"], capture_output=True, text=True, errors="replace").stdout.split()
          if os.path.exists("/proc/%s/cwd" % pid) and os.path.realpath("/proc/%s/cwd" % pid) == os.path.realpath(dem)]
 testing.check(not ranks, "no rank of the stopped run is left running", " ".join(ranks))
 record = json.load(open(os.path.join(case, "DEM", "post", "run.json")))
@@ -67,7 +67,7 @@ testing.check(record["status"] == "stopped" and start and start >= 10000,
 if not start:
     testing.finish()
 
-p = subprocess.run(RUNNER + [case, "--resume", "--no-setup"], capture_output=True, text=True)
+p = subprocess.run(RUNNER + [case, "--resume", "--no-setup"], capture_output=True, text=True, errors="replace")
 print(p.stdout[-1500:], p.stderr[-1500:])
 testing.check(p.returncode == 0 and json.load(open(os.path.join(case, "DEM", "post", "run.json")))["status"]
               == "complete", "--resume completes the run", "exit %d" % p.returncode)
