@@ -17,7 +17,7 @@ import tempfile
 
 import numpy as np
 
-from icefoam import paths, report
+from icefoam import paths, report, ship_run
 
 BAND_SIGMAS = 4.0
 PARTICLES = (1, 100, 250, 400, 512)        # ids whose final positions are kept
@@ -26,8 +26,7 @@ FLOORS = {"mean_ice_resistance_N": 1e3, "max_ice_resistance_N": 1e3, "bonds_brok
 
 def run_member(work, k):
     case = os.path.join(work, "m%d" % k)
-    shutil.copytree(os.path.join(paths.CASES, "ship_smoke", "DEM"), os.path.join(case, "DEM"),
-                    ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+    ship_run.copy_case("ship_smoke", case)
     gap = "%.7f" % (2.0 + 1e-6 * k)
     subprocess.run([paths.PYTHON, os.path.join(paths.SCRIPTS, "run_ship_case.py"), case, "--no-setup", "--np", "2"]
                    + (["--var", "start_gap", gap] if k else []), check=True, capture_output=True)

@@ -9,7 +9,6 @@ empirical values."""
 import json
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -17,7 +16,7 @@ import time
 
 import numpy as np
 
-from . import case, lindqvist, materials, paths, reference, report
+from . import case, lindqvist, materials, paths, reference, report, ship_run
 
 STUDIES = {"validation": [(3.0, 1.5), (5.0, 1.5)],
            "speed": [(3.0, 1.5), (5.0, 1.5), (7.0, 1.5)],
@@ -75,8 +74,7 @@ def command(out, resolution, speed_kn, thickness, member, np_):
     if record and record.get("status") in ("stopped", "running") and record.get("resumable_from_step", True):
         return base + ["--resume"]
     if not os.path.isdir(dem):
-        shutil.copytree(os.path.join(paths.CASES, RESOLUTIONS[resolution], "DEM"), dem,
-                        ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+        ship_run.copy_case(RESOLUTIONS[resolution], folder)
     return base + ["--force", "--np", str(np_)] + sum((["--var", n, v] for n, v in
                                                        overrides(resolution, speed_kn, thickness, member)), [])
 

@@ -324,6 +324,12 @@ def inputs_key(dem, overrides):
     return {"in.liggghts": texts[0], "materials.in": texts[1], "overrides": [list(o) for o in overrides]}
 
 
+def copy_case(name, dest):
+    """A fresh copy of cases/<name>/DEM at dest/DEM, without what a run of it made."""
+    shutil.copytree(os.path.join(paths.CASES, name, "DEM"), os.path.join(dest, "DEM"),
+                    ignore=shutil.ignore_patterns(*MADE_BY_A_RUN, "log.*"))
+
+
 def clear_output(dem, force):
     """Makes room for a fresh run: refuses while an earlier run's results are there, unless force."""
     earlier = read_record(dem)

@@ -1,19 +1,20 @@
 # End-to-end runs of cases/ (CI smoke versions only; full cases are benchmarks).
-add_test(NAME cases.ship_smoke.run
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_smoke.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.ship_smoke.run PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
-add_test(NAME cases.ship_smoke.kill_and_resume
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ship_resume.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.ship_smoke.kill_and_resume PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
-add_test(NAME cases.bad_inputs.catalogue
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.bad_inputs.catalogue PROPERTIES TIMEOUT 300 LABELS "cases")
-add_test(NAME cases.ship_smoke.derived_settings
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_derived_settings.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.ship_smoke.derived_settings PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS "cases;mpi")
-add_test(NAME cases.matrix.smoke_validation
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_matrix.py ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cases.matrix.smoke_validation PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "cases;mpi")
+# case_test(NAME SCRIPT TIMEOUT LABELS [PROCESSORS]): the script gets the repository root and
+# this folder's build directory for its runs.
+function(case_test name script timeout labels)
+  add_test(NAME ${name}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
+  if(ARGC GREATER 4)
+    set_tests_properties(${name} PROPERTIES PROCESSORS ${ARGV4})
+  endif()
+endfunction()
+
+case_test(cases.ship_smoke.run test_ship_smoke.py 900 "cases;mpi" 2)
+case_test(cases.ship_smoke.kill_and_resume test_ship_resume.py 900 "cases;mpi" 2)
+case_test(cases.bad_inputs.catalogue test_bad_inputs.py 300 "cases")
+case_test(cases.ship_smoke.derived_settings test_derived_settings.py 600 "cases;mpi" 2)
+case_test(cases.matrix.smoke_validation test_matrix.py 900 "cases;mpi" 2)
 add_test(NAME cases.variables.page_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_case_variables_page.py)
 set_tests_properties(cases.variables.page_current PROPERTIES TIMEOUT 30 LABELS "cases")
 

@@ -12,15 +12,14 @@ import sys
 
 import numpy as np
 
-from icefoam import stl, testing
+from icefoam import ship_run, stl, testing
 
 root, work = sys.argv[1], os.path.join(sys.argv[2], "bad_inputs")
 PY = "/usr/bin/python3"
 RUNNER = [PY, os.path.join(root, "scripts", "run_ship_case.py")]
 shutil.rmtree(work, ignore_errors=True)
 case = os.path.join(work, "case")
-shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
-                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+ship_run.copy_case("ship_smoke", case)
 # an earlier run's results, which no bad input may touch
 post = os.path.join(case, "DEM", "post")
 os.makedirs(post)
@@ -130,8 +129,7 @@ testing.check(p.returncode == 2 and "DEM/in.liggghts not found" in p.stderr, "ru
 # DEM starts, in a fresh folder; the run stops with the fix's message on stderr, is recorded
 # as failed and writes no summary
 fresh = os.path.join(work, "fresh")
-shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(fresh, "DEM"),
-                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+ship_run.copy_case("ship_smoke", fresh)
 p = subprocess.run(RUNNER + [fresh, "--no-setup", "--var", "bond_damping", "1"], capture_output=True, text=True, errors="replace",
                    timeout=300)
 record = json.load(open(os.path.join(fresh, "DEM", "post", "run.json")))

@@ -16,13 +16,12 @@ import shutil
 import subprocess
 import sys
 
-from icefoam import testing
+from icefoam import ship_run, testing
 
 root, work = sys.argv[1], os.path.join(sys.argv[2], "derived_settings")
 shutil.rmtree(work, ignore_errors=True)
 case = os.path.join(work, "case")
-shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
-                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+ship_run.copy_case("ship_smoke", case)
 hull_stl, hull_json = os.path.join(work, "my_hull.stl"), os.path.join(work, "my_hull.json")
 subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "make_hull.py"), "--out", hull_stl, "--json",
                 hull_json, "--resolution", "2"], check=True, capture_output=True)

@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from icefoam import testing
+from icefoam import ship_run, testing
 
 root, work = sys.argv[1], sys.argv[2]
 RUNNER = ["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py")]
@@ -31,9 +31,7 @@ VARS = ["--no-setup", "--np", "2", "--var", "run_time", "2", "--var", "output_ev
 def fresh(name):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
-    os.makedirs(case)
-    shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
-                    ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+    ship_run.copy_case("ship_smoke", case)
     return case
 
 

@@ -24,14 +24,12 @@ import sys
 
 import numpy as np
 
-from icefoam import testing
+from icefoam import ship_run, testing
 
 root, work = sys.argv[1], sys.argv[2]
 case = os.path.join(work, "ship_smoke")
 shutil.rmtree(case, ignore_errors=True)
-os.makedirs(case)
-shutil.copytree(os.path.join(root, "cases", "ship_smoke", "DEM"), os.path.join(case, "DEM"),
-                ignore=shutil.ignore_patterns("post", "hull.*", "ice.*", "log.*"))
+ship_run.copy_case("ship_smoke", case)
 p = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py"), case, "--np", "2",
                     "--no-setup"], capture_output=True, text=True, errors="replace")
 print(p.stdout[-3000:], p.stderr[-2000:])
