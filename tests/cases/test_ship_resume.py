@@ -70,6 +70,14 @@ print(p.stdout[-1500:], p.stderr[-1500:])
 testing.check(p.returncode == 0 and json.load(open(os.path.join(case, "DEM", "post", "run.json")))["status"]
               == "complete", "--resume completes the run", "exit %d" % p.returncode)
 
+def tethered(log_path):
+    return [l for l in open(log_path, errors="replace") if l.startswith("tethered atoms:")]
+# the restart keeps the tethered group and the springs' anchors; made again from the
+# region, it would take in atoms that drifted into it since, tied to the origin
+resumed_log = os.path.join(case, "DEM", "log.liggghts.from%d" % start)
+start_log = os.path.join(whole, "DEM", "log.liggghts")
+testing.check(tethered(resumed_log) == tethered(start_log) != [], "the resumed run tethers the same atoms",
+              "%s resumed, %s at the start" % (tethered(resumed_log), tethered(start_log)))
 a = np.loadtxt(os.path.join(whole, "DEM", "post", "resistance.txt"))
 b = np.loadtxt(os.path.join(case, "DEM", "post", "resistance.txt"))
 t_restart = start * 1e-4
