@@ -39,4 +39,12 @@ add_test(NAME cfd.hull.calm_water_and_double_body
 set_tests_properties(cfd.hull.calm_water_and_double_body PROPERTIES
     TIMEOUT 600 PROCESSORS 2 LABELS "cfd;mpi")
 
+# The frozen-flow coupling grid (scripts/sample_flow.py, icefoam.hull_cfd.sample) from the steady
+# double body at h = 4 m, serial, sampled at 2 m: the file, far field, OpenFOAM probes, Bernoulli
+# ahead of the stem, no water in the hull, stagnation. About 10 s on one core.
+add_test(NAME cfd.sample_flow.double_body_grid
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_sample_flow.py"
+                 "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(cfd.sample_flow.double_body_grid PROPERTIES TIMEOUT 300 LABELS "cfd")
+
 icefoam_test_environment()
