@@ -38,8 +38,10 @@ namespace cpl = IceFoam::coupling;
 
 namespace {
 
-const char *const VALID_FIELDS = "still_water";
-const char *const VALID_KEYWORDS = "level density gravity drag rotational_damping update_every hold";
+const char *const VALID_FIELDS = "still_water, frozen_flow FILE";
+const char *const VALID_KEYWORDS[2] = {
+  "level density gravity drag rotational_damping update_every hold",           // still_water
+  "stem velocity density gravity drag rotational_damping update_every hold"};  // frozen_flow
 const double PI = 3.14159265358979323846;
 
 double parse_double(Error *error, const char *key, const char *val)
@@ -74,7 +76,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   level(NAN), density(-1.0), gravity(-1.0),
   drag_coefficient(cpl::kDefaultDragCoefficient), rotational_damping(0.0), update_every(1),
-  hold(HOLD_FORCES), hold_checked(false), store(NULL), nmax_store(0), vector_step(-1)
+  hold(HOLD_FORCES), hold_checked(false), grid(NULL), store(NULL), nmax_store(0), vector_step(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix fluid/force needs atom_style granular (radius, rmass, omega, torque)");
@@ -83,18 +85,20 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     std::string msg = std::string("Fix fluid/force: missing fluid field style; valid: ") + VALID_FIELDS;
     error->all(FLERR, msg.c_str());
   }
-  if (strcmp(arg[3], "still_water") != 0) {
+  const bool frozen = strcmp(arg[3], "frozen_flow") == 0;
+  if (!frozen && strcmp(arg[3], "still_water") != 0) {
     std::string msg = std::string("Fix fluid/force: unknown fluid field style '") + arg[3] + "'; valid: " + VALID_FIELDS;
     error->all(FLERR, msg.c_str());
   }
+  if (frozen && narg < 5) error->all(FLERR, "Fix fluid/force: frozen_flow needs the flow grid file: frozen_flow FILE");
+  const std::string valid = VALID_KEYWORDS[frozen];
+  double stem0 = NAN, ship_speed = NAN;
 
-  for (int iarg = 4; iarg < narg; iarg += 2) {
+  for (int iarg = frozen ? 5 : 4; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
-    const bool known = !strcmp(key, "level") || !strcmp(key, "density") || !strcmp(key, "gravity") ||
-      !strcmp(key, "drag") || !strcmp(key, "rotational_damping") || !strcmp(key, "update_every") ||
-      !strcmp(key, "hold");
-    if (!known) {
-      std::string msg = std::string("Fix fluid/force: unknown keyword '") + key + "'; valid: " + VALID_KEYWORDS;
+    if ((" " + valid + " ").find(std::string(" ") + key + " ") == std::string::npos) {
+      std::string msg = std::string("Fix fluid/force: unknown keyword '") + key + "' for " + arg[3] +
+        "; valid: " + valid;
       error->all(FLERR, msg.c_str());
     }
     if (iarg + 1 >= narg) {
@@ -103,6 +107,8 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     }
     const char *val = arg[iarg + 1];
     if (!strcmp(key, "level")) level = parse_double(error, key, val);
+    else if (!strcmp(key, "stem")) stem0 = parse_double(error, key, val);
+    else if (!strcmp(key, "velocity")) ship_speed = parse_double(error, key, val);
     else if (!strcmp(key, "density")) density = parse_double(error, key, val);
     else if (!strcmp(key, "gravity")) gravity = parse_double(error, key, val);
     else if (!strcmp(key, "drag")) drag_coefficient = parse_double(error, key, val);
@@ -116,16 +122,24 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  if (std::isnan(level))
+  if (!frozen && std::isnan(level))
     error->all(FLERR, "Fix fluid/force: still_water needs 'level z0' (height of the free surface)");
-  if (density <= 0.0) error->all(FLERR, "Fix fluid/force: still_water needs 'density rho_w' with rho_w > 0");
-  if (gravity <= 0.0) error->all(FLERR, "Fix fluid/force: still_water needs 'gravity g' with g > 0 (acts along -z)");
+  if (frozen && (std::isnan(stem0) || std::isnan(ship_speed)))
+    error->all(FLERR, "Fix fluid/force: frozen_flow needs 'stem X0' (the stem's x at time 0, where the grid's "
+               "x = 0 lies) and 'velocity V' (the ship's speed along +x, m/s)");
+  if (density <= 0.0) error->all(FLERR, "Fix fluid/force: needs 'density rho_w' with rho_w > 0");
+  if (gravity <= 0.0) error->all(FLERR, "Fix fluid/force: needs 'gravity g' with g > 0 (acts along -z)");
   if (drag_coefficient < 0.0) error->all(FLERR, "Fix fluid/force: drag must be >= 0");
   if (rotational_damping < 0.0) error->all(FLERR, "Fix fluid/force: rotational_damping must be >= 0");
   if (update_every < 1) error->all(FLERR, "Fix fluid/force: update_every must be >= 1");
 
   try {
-    field.reset(new cpl::StillWater(level, density, gravity));
+    if (frozen) {
+      grid = new cpl::GridField(arg[4], stem0, ship_speed, density, gravity);
+      field.reset(grid);
+    } else {
+      field.reset(new cpl::StillWater(level, density, gravity));
+    }
   } catch (const std::exception &e) {
     std::string msg = std::string("Fix fluid/force: ") + e.what();
     error->all(FLERR, msg.c_str());
@@ -188,6 +202,7 @@ void FixFluidForce::setup(int)
 {
   check_gravity();
   if (!hold_checked) check_hold();
+  if (grid) check_grid();
   sample_field();
   evaluate_and_apply();
 }
@@ -200,6 +215,44 @@ void FixFluidForce::post_force(int)
     evaluate_and_apply();
   else
     apply();
+}
+
+// The flow grid must overlap the particles; its largest face speed is logged, so
+// that a grid too small to hold the hull's disturbance shows.
+void FixFluidForce::check_grid()
+{
+  grid->update(update->ntimestep * update->dt);
+  const Eigen::Vector3d lo = grid->lower(), hi = grid->upper();
+  double **x = atom->x;
+  int *mask = atom->mask;
+  double counts[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    counts[0] += 1.0;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      // a particle above the grid's top layer takes its values, as long as it is over the grid
+      const double top = a == 2 ? INFINITY : hi[a];
+      inside = inside && x[i][a] >= lo[a] && x[i][a] <= top;
+    }
+    counts[1] += inside;
+  }
+  MPI_Allreduce(counts, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (all[0] > 0.0 && all[1] == 0.0) {
+    char msg[400];
+    snprintf(msg, sizeof(msg), "Fix fluid/force: the flow grid misses the ice: none of the %.0f particles lies "
+             "in its box x [%g, %g] y [%g, %g] z >= %g at step " BIGINT_FORMAT " (check the grid's box and the "
+             "'stem' keyword)", all[0], lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), update->ntimestep);
+    error->all(FLERR, msg);
+  }
+  if (comm->me == 0) {
+    char msg[400];
+    snprintf(msg, sizeof(msg), "Fix fluid/force: frozen_flow grid of %ld nodes, x [%g, %g] y [%g, %g] z [%g, %g] "
+             "now; %.0f of %.0f particles over it; largest flow speed on its outer faces %.3g m/s\n",
+             grid->nodes(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z(), all[1], all[0], grid->faceSpeed());
+    if (screen) fputs(msg, screen);
+    if (logfile) fputs(msg, logfile);
+  }
 }
 
 // Holding the loads over an update interval Delta = N dt delays the restoring
@@ -249,7 +302,7 @@ void FixFluidForce::sample_atom(int i)
 
 void FixFluidForce::sample_field()
 {
-  field->update(update->get_cur_time());
+  field->update(update->ntimestep * update->dt);  // step x dt: right after a restart too
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i)
     if (mask[i] & groupbit) sample_atom(i);

@@ -15,7 +15,7 @@ FixStyle(fluid/force,FixFluidForce)
 
 #include "fix.h"
 
-namespace IceFoam { namespace coupling { class FluidField; } }
+namespace IceFoam { namespace coupling { class FluidField; class GridField; } }
 
 namespace LAMMPS_NS {
 
@@ -49,6 +49,7 @@ class FixFluidForce : public Fix {
   int update_every;
   int hold;                  // what stays constant between updates
   bool hold_checked;
+  IceFoam::coupling::GridField *grid;  // the field, when it is a frozen flow (owned by field)
 
   double **store;            // per-atom loads and fluid samples
   int nmax_store;
@@ -61,6 +62,7 @@ class FixFluidForce : public Fix {
   void apply();
   void check_gravity();
   void check_hold();
+  void check_grid();
 };
 
 }

@@ -7,7 +7,7 @@ CFD_CASE: made by scripts/mesh_hull.py --double-body and run by scripts/run_hull
 reconstructed). Samples U and grad(p) of its latest time onto a regular grid with OpenFOAM's
 own sampling (postProcess, an array set, cellPoint) and writes the grid file of
 docs/reference/flow_grid.md. Default box (from the hull STL): x from x_aft - 0.25 L to
-x_stem + 0.5 L, y from 0 to B/2 + 2 B, z from -6 m to the top layer z = -0.01 m.
+x_stem + 0.5 L, y from 0 to B/2 + 2 B, z from 2 m below the keel to the top layer z = -0.01 m.
 Prints the largest |u| on the grid's outer faces and warns above 2 % of V.
 Errors (exit 2): case missing, not a double body or not converged (no time folder > 0), hull
 STL missing, bad box or spacing; an OpenFOAM step that fails: exit 1, its log named.

@@ -28,7 +28,7 @@ class Variable(object):
         if self.kind == "choice":
             return " or ".join(self.choices)
         if self.kind == "path":
-            return "an existing file" if self.group == "hull" else "an existing folder"
+            return "an existing folder" if self.group == "case" else "an existing file"
         lo = "" if self.lo is None else ("%s %g" % (">" if self.open_lo else ">=", self.lo))
         hi = "" if self.hi is None else "<= %g" % self.hi
         text = ("an integer " if self.kind == "integer" else "a number ") + " and ".join(p for p in (lo, hi) if p)
@@ -87,6 +87,13 @@ VARIABLES = {
     "common": V("", "the shared model's folder (Allrun passes its absolute path)", "path"),
     "bond_damping": V("", "fraction of critical damping of each bond mode", lo=0, hi=1, group="model"),
     "bond_weibull": V("", "Weibull modulus of the bond strengths: 0 (all equal) or >= 1", lo=0, hi=100, group="model"),
+    "fluid_level": V("", "the water: still (flat, at rest) or frozen (the steady double-body flow around the hull, "
+                     "carried with the ship; docs/reference/flow_grid.md)", "choice", choices=("still", "frozen"),
+                     group="model"),
+    "flow_grid": V("", "frozen: a flow grid file made for this hull and speed (scripts/sample_flow.py); without "
+                   "it the runner makes one in CFD/", "path", group="model"),
+    "flow_cell_size": V("m", "frozen: cell size h of the double body's mesh the runner makes", lo=0.25, hi=16,
+                        group="model"),
     "rho_water": V("kg/m^3", "water density", lo=500, hi=2000, group="materials"),
     "gravity": V("m/s^2", "gravitational acceleration", lo=0, hi=100, open_lo=True, group="materials"),
     "rho_ice": V("kg/m^3", "ice particle density (below the water's)", lo=100, hi=2000, group="materials"),

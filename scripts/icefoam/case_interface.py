@@ -3,24 +3,25 @@ from icefoam.case.VARIABLES (scripts/run_ship_case.py --list-variables writes it
 cases.variables.page_current checks that the page is current)."""
 import os
 
-from . import case, hull, paths
+from . import case, hull, paths, ship_run
 
 PAGE = os.path.join(paths.ROOT, "docs", "reference", "case_variables.md")
 GROUPS = (("case", "A case's DEM/in.liggghts sets these (`variable NAME index VALUE`)."),
-          ("model", "Optional, with defaults in cases/common/DEM/in.bonds."),
+          ("model", "Optional, with the shared model's defaults (cases/common/DEM, the runner)."),
           ("materials", "Defaults in cases/common/materials.in, for every case."),
           ("hull", "Optional: the parametric hull's dimensions (make_hull.py's defaults: Ni et al. 2020, Table 1), "
                    "or a hull STL of one's own."))
 
 
 def defaults():
-    """{name: (value, file)} of the defaults the repository sets: materials.in, in.bonds and
-    the quick-start case cases/ship_small."""
+    """{name: (value, file)} of the defaults the repository sets: materials.in, the shared
+    model's (ship_run.MODEL_DEFAULTS) and the quick-start case cases/ship_small."""
     found = {}
-    for path in (os.path.join(paths.CASES, "ship_small", "DEM", "in.liggghts"), paths.MATERIALS,
-                 os.path.join(paths.COMMON_DEM, "in.bonds")):
+    for path in (os.path.join(paths.CASES, "ship_small", "DEM", "in.liggghts"), paths.MATERIALS):
         for name, value in case.read_variables(path).items():
             found.setdefault(name, (value, os.path.relpath(path, paths.ROOT)))
+    for name, default in ship_run.MODEL_DEFAULTS.items():
+        found.setdefault(name, default)
     p = hull.HullParams()
     for name in ("length", "breadth", "draught", "depth", "stem_angle", "waterline_angle", "flare_angle"):
         found["hull_" + name] = ("%g" % getattr(p, name), "make_hull.py")

@@ -24,13 +24,17 @@ import sys
 import tempfile
 import time
 
-from . import case, hull as hull_geometry, ice_resistance, ice_sheet, lindqvist, materials, paths, reference
+from . import case, flow_grid, hull as hull_geometry, ice_resistance, ice_sheet, lindqvist, materials, paths, reference
 from . import report, stl
 from .case import CaseError
 
 REQUIRED = ("speed_kn", "diameter", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
-MODEL_DEFAULTS = {"bond_damping": "0", "bond_weibull": "0"}     # cases/common/DEM/in.bonds
-MADE_BY_A_RUN = ("post", "hull.stl", "hull.json", "ice.data", "ice.json", "ice_packing")
+# the shared model's optional variables: default and where it is set
+MODEL_DEFAULTS = {"bond_damping": ("0", "cases/common/DEM/in.bonds"), "bond_weibull": ("0", "cases/common/DEM/in.bonds"),
+                  "fluid_level": ("still", "cases/common/DEM/in.ship_in_ice"),
+                  "flow_cell_size": ("2", "scripts/icefoam/ship_run.py")}
+MADE_BY_A_RUN = ("post", "hull.stl", "hull.json", "ice.data", "ice.json", "ice_packing", "flow_grid.dat")
+FLOW_CACHE = "flow_grid.dat"   # in the case's CFD/: the sampled double body, reused while hull and speed match
 HULL_OPTIONS = {"hull_length": "--length", "hull_breadth": "--breadth", "hull_draught": "--draught",
                 "hull_depth": "--depth", "hull_stem_angle": "--stem-angle", "hull_waterline_angle": "--waterline-angle",
                 "hull_flare_angle": "--flare-angle"}
@@ -60,9 +64,9 @@ def load(case_dir, overrides):
     for path, label in ((paths.MATERIALS, "cases/common/materials.in"), (script, "DEM/in.liggghts")):
         for name, (value, line) in case.read_variables_with_lines(path).items():
             params[name], where[name] = value, "%s line %d" % (label, line)
-    for name, value in MODEL_DEFAULTS.items():
+    for name, (value, source) in MODEL_DEFAULTS.items():
         if name not in params:
-            params[name], where[name] = value, "cases/common/DEM/in.bonds"
+            params[name], where[name] = value, source
     for name, value in overrides:
         params[name], where[name] = value, "--var"
     unknown = [n for n in params if n not in case.VARIABLES and n not in ("common",)]
@@ -134,6 +138,22 @@ def check_consistency(values, where):
                                                                  rayleigh_time(v), RAYLEIGH_FRACTION * rayleigh_time(v)))
     if "hull_stl" in v and not os.path.isfile(v["hull_stl"]):
         errors.append("hull_stl = %s (%s): no such file" % (v["hull_stl"], where["hull_stl"]))
+    if "flow_grid" in v and v["fluid_level"] != "frozen":
+        errors.append("flow_grid = %s (%s) is the frozen flow's field, but fluid_level = %s (%s): give fluid_level "
+                      "frozen, or no flow_grid" % (v["flow_grid"], where["flow_grid"], v["fluid_level"],
+                                                   where["fluid_level"]))
+    elif "flow_grid" in v and not os.path.isfile(v["flow_grid"]):
+        errors.append("flow_grid = %s (%s): no such file" % (v["flow_grid"], where["flow_grid"]))
+    elif "flow_grid" in v:
+        try:
+            made_at = flow_grid.read_header(v["flow_grid"])["speed"]
+        except flow_grid.FlowGridError as e:
+            errors.append("flow_grid (%s): %s" % (where["flow_grid"], e))
+        else:
+            if not math.isclose(made_at, speed, rel_tol=1e-6):
+                errors.append("flow_grid = %s (%s) holds the flow at %.6g m/s (%.3g kn), but speed_kn = %g (%s): "
+                              "make the field at this speed" % (v["flow_grid"], where["flow_grid"], made_at,
+                                                               made_at / case.KNOT, v["speed_kn"], where["speed_kn"]))
     if errors:
         raise CaseError("; ".join(errors))
 
@@ -186,6 +206,42 @@ def make_hull(dem, params, values):
         json.dump({"stl": os.path.abspath(values["hull_stl"]), "parameters": parameters, "measured": m}, f, indent=1)
     say("hull: %s, measured: L %.1f m, B %.1f m, T %.1f m, stem angle %.1f deg"
         % (values["hull_stl"], m["L"], m["B"], m["T"], m["stem_angle"]))
+
+
+def make_flow(dem, params, values, np_):
+    """DEM/flow_grid.dat for fluid_level frozen: the given flow_grid, or the steady double
+    body around DEM/hull.stl at this speed (mesh_hull.py --double-body, run_hull.py,
+    sample_flow.py in the case's CFD/), reused from CFD/ while it matches the hull and speed;
+    either way refused if it was made for another hull or speed."""
+    speed, hull_stl = case.ship_speed(params), os.path.join(dem, "hull.stl")
+    target = os.path.join(dem, "flow_grid.dat")
+    cfd = os.path.join(os.path.dirname(dem), "CFD")
+    cache = os.path.join(cfd, FLOW_CACHE)
+    source = values.get("flow_grid")
+    if source is None and os.path.isfile(cache):
+        try:
+            flow_grid.check_matches(flow_grid.read_header(cache), cache, speed, hull_stl)
+            with open(os.path.join(cfd, "meshInfo.json")) as f:
+                if json.load(f)["cell_size"] == values["flow_cell_size"]:
+                    source = cache
+                    say("flow: reusing %s (the double body of this hull at this speed)" % cache)
+        except (flow_grid.FlowGridError, OSError, KeyError, ValueError):
+            pass  # made otherwise: made again
+    if source is None:
+        h, kn = str(values["flow_cell_size"]), params["speed_kn"]
+        step(dem, "flow: double-body mesh (h = %s m)" % h, [paths.PYTHON, os.path.join(paths.SCRIPTS, "mesh_hull.py"),
+             "--stl", hull_stl, "--cell-size", h, "--case", cfd, "--double-body", "--force"], "log.flow_mesh")
+        step(dem, "flow: steady double body at %s kn" % kn, [paths.PYTHON, os.path.join(paths.SCRIPTS, "run_hull.py"),
+             "--case", cfd, "--speed-kn", kn, "--np", str(np_)], "log.flow_solve")
+        step(dem, "flow: sampled onto the coupling grid", [paths.PYTHON, os.path.join(paths.SCRIPTS, "sample_flow.py"),
+             "--case", cfd, "--hull", hull_stl, "--out", cache], "log.flow_sample")
+        source = cache
+    try:
+        flow_grid.check_matches(flow_grid.read_header(source), source, speed, hull_stl)
+    except flow_grid.FlowGridError as e:
+        raise CaseError("flow_grid: %s" % e)
+    shutil.copy(source, target)
+    params["flow_grid"] = "flow_grid.dat"
 
 
 def case_box(params, hull):
@@ -454,6 +510,8 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
         with open(os.path.join(dem, "hull.json")) as f:
             hull = json.load(f)["parameters"]
         report_settings(values, hull)
+        if values["fluid_level"] == "frozen":
+            make_flow(dem, params, values, np_)
         make_ice(dem, params, np_, hull)
         choose_dt(dem, params, values, np_)
         record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],

@@ -12,7 +12,7 @@ import sys
 
 import numpy as np
 
-from icefoam import ship_run, stl, testing
+from icefoam import flow_grid, ship_run, stl, testing
 
 root, work = sys.argv[1], os.path.join(sys.argv[2], "bad_inputs")
 PY = "/usr/bin/python3"
@@ -70,6 +70,9 @@ empty_stl = stl_file("empty.stl", None)
 inward_stl = stl_file("inward.stl", cube[:, ::-1])
 open_stl = stl_file("open.stl", cube[:-1])
 
+# a flow grid made at 1 m/s (the smoke case runs at 5 kn)
+slow_grid = os.path.join(work, "slow.grid")
+flow_grid.write(slow_grid, (0, 0, -2), (1, 1, 1), np.zeros((2, 2, 2, 6)), 1.0, "0" * 64, mirror_y=True)
 V = "--var"
 RUNNER_CASES = [
     ("a misspelt variable name", [V, "speed_kt", "3"], "--var speed_kt: no such case variable; did you mean speed_kn"),
@@ -112,6 +115,12 @@ RUNNER_CASES = [
     ("--resume of a complete run", ["--resume"], "has no stopped run to resume (status complete)"),
     ("a thickness of no whole layers", [V, "ice_thickness", "1.6"], "ice_thickness = 1.6 m (--var) cannot be made"),
     ("--force with --resume", ["--force", "--resume"], "exclude each other"),
+    ("a fluid level that is not one", [V, "fluid_level", "live"], "fluid_level = live: must be still or frozen"),
+    ("a flow grid in still water", [V, "flow_grid", slow_grid], "is the frozen flow's field, but fluid_level = still"),
+    ("a missing flow grid", [V, "fluid_level", "frozen", V, "flow_grid", os.path.join(work, "none.grid")],
+     "flow_grid = %s (--var): no such file" % os.path.join(work, "none.grid")),
+    ("a flow grid of another speed", [V, "fluid_level", "frozen", V, "flow_grid", slow_grid],
+     "holds the flow at 1 m/s (1.94 kn), but speed_kn = 5"),
 ]
 before = tree(case)
 for label, args, expect in RUNNER_CASES:

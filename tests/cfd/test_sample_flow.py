@@ -9,14 +9,15 @@ run_hull --speed-kn 5 serially, sampled at a coarse spacing of 2 m over the defa
      spacing (worked out here from make_hull's hull.json), speed 5 kn, the hull's sha256;
   b. at rest far away: the earth-frame |u| on the front face (0.5 L ahead of the stem) and on
      the far side face (B/2 + 2 B out) is below FAR_TOL V (not so on the other two: the aft face,
-     0.25 L behind the stern, is in the viscous wake, 40 % of V; the bottom face, z = -6 m, cuts
-     the hull, draught 7.8 m);
+     0.25 L behind the stern, is in the viscous wake, 40 % of V; the bottom face, 2 m below the
+     keel, in the hull's boundary layer);
   c. (1) the grid holds what OpenFOAM's own probes (cellPoint) give at the same points, to
      PROBE_TOL: the node indices are mapped back right; (2) Bernoulli along the stagnation
      streamline (y = 0 at the surface) ahead of the stem, from the sampled grad p alone:
      -int grad p dx = rho (|U|^2/2 at the front face - |U|^2/2) within BERNOULLI_TOL of rho V^2/2;
-  d. no water inside the hull: the NaN nodes' volume is the half hull's volume within the
-     grid's depth within NAN_VOLUME_TOL, and every NaN node lies within one mesh cell of the
+  d. no water inside the hull: the NaN nodes' volume is the half hull's volume as the node
+     layers sample it (its horizontal section at each layer x the layer's thickness) within
+     NAN_VOLUME_TOL, and every NaN node lies within one mesh cell of the
      hull's wetted bounding box;
   e. stagnation ahead of the stem: the earth-frame ux at the first node ahead of the stem at the
      waterline is between STAG_RANGE V, and ux falls monotonically from there to the front face.
@@ -146,7 +147,7 @@ def main():
         s = SPACING
         x0, x1 = math.floor((x_aft - 0.25 * L) / s) * s, math.ceil(0.5 * L / s) * s
         y1 = math.ceil(2.5 * B / s) * s
-        nz = int(math.ceil((-0.01 + 6.0) / s - 1e-9)) + 1
+        nz = int(math.ceil((-0.01 + m["T"] + 2.0) / s - 1e-9)) + 1     # to 2 m below the keel
         counts = (int(round((x1 - x0) / s)) + 1, int(round(y1 / s)) + 1, nz)
         origin = [x0, 0.0, -0.01 - (nz - 1) * s]
         testing.check(g["counts"] == counts and g["values"].shape == (nz, counts[1], counts[0], 6),
@@ -216,12 +217,15 @@ def main():
         w[-1] *= (0.01 + s / 2) / s      # the top layer holds the water from z = -0.01 - s/2 up to 0
         w[:, 0] *= 0.5                   # the y = 0 layer holds y >= 0 only
         v_nan = float((w * nan).sum() * s ** 3)
+        # the nodes sample the hull layer by layer: each layer k stands for its horizontal section
+        # A(z_k) over its thickness (a midpoint rule in z, which a flat keel between two layers
+        # makes differ from the hull's volume by A_keel times the offset)
         tris = stl.read_stl(stl_path)
-        z_low = z[0] - s / 2
-        v_hull = 0.5 * (hull.hydrostatics(tris, 0.0)["displaced_volume"]
-                        - hull.hydrostatics(tris, z_low)["displaced_volume"])
-        testing.check_close(f"NaN nodes ({int(nan.sum())}) x their volume = the half hull's volume for "
-                            f"{z_low:g} < z < 0", v_nan, v_hull, NAN_VOLUME_TOL)
+        layer_w = w[:, 1, 1] / w[0, 1, 1]
+        v_hull = sum(0.5 * hull.section_area(hull.slice_plane(tris, 2, zk), 2) * s * wk
+                     for zk, wk in zip(z, layer_w))
+        testing.check_close(f"NaN nodes ({int(nan.sum())}) x their volume = the half hull's horizontal sections at "
+                            f"the {len(z)} node layers x their thickness", v_nan, v_hull, NAN_VOLUME_TOL)
         kk, jj, ii = np.nonzero(nan)
         inside = ((x[ii] > x_aft - H) & (x[ii] < H) & (y[jj] < B / 2 + H)).all() if len(ii) else True
         testing.check(inside, f"every NaN node within h = {H:g} m of the hull's wetted box (x {x_aft:.1f}..0, "

@@ -7,6 +7,11 @@ target_link_libraries(test_coupling_force_models PRIVATE ice_coupling GTest::gte
 gtest_discover_tests(test_coupling_force_models TEST_PREFIX "coupling." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS "coupling;unit" TIMEOUT 30)
 
+add_executable(test_coupling_grid_field test_grid_field.cpp)
+target_link_libraries(test_coupling_grid_field PRIVATE ice_coupling GTest::gtest_main)
+gtest_discover_tests(test_coupling_grid_field TEST_PREFIX "coupling." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "coupling;unit" TIMEOUT 30)
+
 # the submerged volume in C++ against its Python copy (icefoam.ice_sheet)
 add_executable(cap_volume_values cap_volume_values.cpp)
 target_link_libraries(cap_volume_values PRIVATE ice_coupling)
@@ -36,5 +41,13 @@ add_test(NAME coupling.fix_fluid_force.errors
 set_tests_properties(coupling.fix_fluid_force.heave_np1 coupling.fix_fluid_force.heave_np2
   coupling.fix_fluid_force.errors PROPERTIES LABELS "coupling;liggghts" TIMEOUT 120)
 set_tests_properties(coupling.fix_fluid_force.heave_np2 PROPERTIES PROCESSORS 2)
+
+# fix fluid/force frozen_flow: drag relaxation to a current, pressure force on a moving,
+# mirrored grid, 1 against 2 ranks, error messages
+add_test(NAME coupling.frozen_flow.analytic_fields
+  COMMAND ${ICE_COUPLING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_frozen_flow.py $<TARGET_FILE:liggghts-ice>
+          ${CMAKE_CURRENT_BINARY_DIR}/frozen_flow)
+set_tests_properties(coupling.frozen_flow.analytic_fields PROPERTIES LABELS "coupling;liggghts" TIMEOUT 180
+  PROCESSORS 2)
 
 icefoam_test_environment()

@@ -9,6 +9,9 @@
 #ifndef ICE_COUPLING_FLUID_FIELD_H
 #define ICE_COUPLING_FLUID_FIELD_H
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace IceFoam {
@@ -67,6 +70,41 @@ class StillWater : public FluidField {
 
  private:
   double level_, density_, gravity_;
+};
+
+// A steady flow around the moving hull, given on a regular grid in the ship's frame
+// and carried with the ship: the frozen-flow level. File format, frame and sampling
+// rules: docs/reference/flow_grid.md. The stem is at x_s(t) = stem0 + V t; a point X
+// samples the grid at X - (x_s, 0, 0), mirrored in y = 0 for a half grid; outside
+// the grid, and where no node around it holds water, the water is still.
+class GridField : public FluidField {
+ public:
+  // Reads the file; throws std::runtime_error naming the file (and line) on any
+  // malformed or inconsistent content, and when the file's ship speed is not
+  // ship_speed (a field made for another speed).
+  GridField(const std::string &path, double stem0, double ship_speed, double density, double gravity);
+
+  void update(double time) override { stem_ = stem0_ + speed_ * time; }
+  FluidSample sample(const Eigen::Vector3d &x) const override;
+
+  // Largest |u| on the front and side faces (not the mirror plane), where undisturbed
+  // ice enters: ~0 if the grid holds the hull's disturbance.
+  double faceSpeed() const;
+  // The grid box in the earth frame at the last update (y from -upper.y for a half grid).
+  Eigen::Vector3d lower() const;
+  Eigen::Vector3d upper() const;
+  double surface() const { return surface_; }
+  long nodes() const { return static_cast<long>(n_[0]) * n_[1] * n_[2]; }
+
+ private:
+  double stem0_, speed_, stem_, density_, gravity_;
+  double surface_ = 0.0;
+  bool mirror_y_ = false;
+  Eigen::Vector3d origin_, spacing_;
+  int n_[3] = {0, 0, 0};
+  std::vector<double> values_;  // 6 per node: u (3), non-hydrostatic grad p (3); NaN: no water
+
+  const double *node(int i, int j, int k) const { return &values_[6 * ((static_cast<size_t>(k) * n_[1] + j) * n_[0] + i)]; }
 };
 
 }  // namespace coupling

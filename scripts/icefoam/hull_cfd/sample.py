@@ -20,7 +20,7 @@ Y_NUDGE = 1e-6 m toward +y, so that round-off in the node positions cannot put t
 outside the mesh (its symmetry plane); that layer gets uy = gy = 0 (the symmetry). The top node layer is at
 z = TOP_Z = -0.01 m, just below the rigid lid z = 0 (a boundary of the mesh), so that every top
 node is inside the water mesh, whatever the spacing. Default box (`default_box`), from the
-hull STL itself: x from x_aft - 0.25 L to x_stem + 0.5 L, y from 0 to B/2 + 2 B, z from -6 m up
+hull STL itself: x from x_aft - 0.25 L to x_stem + 0.5 L, y from 0 to B/2 + 2 B, z from 2 m below the keel up
 to the top layer, rounded out to whole spacings (so x = 0, the stem, is a node); L is the
 length overall, x_stem and x_aft the ends of the hull below z = 0, B the breadth there.
 The hull STL must be the one the case was meshed around (mesh_hull's copy in
@@ -43,7 +43,7 @@ ENV = paths.OPENFOAM_ENV
 RHO_WATER = materials.DEFAULT["rho_water"]
 TOP_Z = -0.01            # m: the top node layer, just below the rigid lid z = 0 (see the module doc)
 Y_NUDGE = 1e-6           # m: nodes are looked up this far toward +y (the y = 0 layer inside the mesh)
-BOX_AFT, BOX_AHEAD, BOX_SIDE, BOX_DEPTH = 0.25, 0.5, 2.0, 6.0   # [L], [L], [B] beyond B/2, [m]
+BOX_AFT, BOX_AHEAD, BOX_SIDE, BOX_BELOW_KEEL = 0.25, 0.5, 2.0, 2.0   # [L], [L], [B] beyond B/2, [m]
 FACE_SPEED_WARN = 0.02   # [V]: warn when |u| on an outer face exceeds this
 FUNC = "flowGridSample"  # the sets function object (system/FUNC, postProcessing/FUNC/<time>/)
 SET = "grid"
@@ -82,12 +82,12 @@ def hull_extent(hull_stl):
 
 def default_box(hull_stl, spacing):
     """(x0, x1, y1, z0) of the default grid: x_aft - 0.25 L .. x_stem + 0.5 L, y 0 .. B/2 + 2 B,
-    z from -6 m to the top layer, rounded out to whole spacings."""
+    z from 2 m below the keel to the top layer, rounded out to whole spacings."""
     h = hull_extent(hull_stl)
     B = 2 * h["half_breadth"]
     return (math.floor((h["x_aft"] - BOX_AFT * h["L"]) / spacing) * spacing,
             math.ceil((h["x_stem"] + BOX_AHEAD * h["L"]) / spacing) * spacing,
-            math.ceil((0.5 * B + BOX_SIDE * B) / spacing) * spacing, -BOX_DEPTH)
+            math.ceil((0.5 * B + BOX_SIDE * B) / spacing) * spacing, -(h["draught"] + BOX_BELOW_KEEL))
 
 
 def grid_layout(box, spacing, top=TOP_Z):
@@ -203,7 +203,7 @@ def read_set(path, origin, spacing, counts):
 
 def face_report(values):
     """Largest earth-frame |u| on each outer face (the mirror plane y = 0 and the top layer, the
-    rigid lid, are no outer faces) and over all of them (flow_grid.face_speed)."""
+    rigid lid, are none); flow_grid.face_speed counts the front and the side."""
     s = np.linalg.norm(values[..., :3], axis=-1)
     faces = dict(front=s[:, :, -1], aft=s[:, :, 0], side=s[:, -1, :], bottom=s[0])
     return {k: (float(np.nanmax(v)) if np.isfinite(v).any() else 0.0) for k, v in faces.items()}
@@ -278,7 +278,7 @@ def sample_double_body(case, out_path, hull_stl, box=None, spacing=1.0, interpol
 
     faces = face_report(values)
     largest = flow_grid.face_speed(dict(values=values, mirror_y=True))
-    worst = max(faces, key=faces.get)
+    worst = max(("front", "side"), key=faces.get)   # the faces flow_grid.face_speed counts
     info = dict(case=case, time=latest, speed=V, origin=list(origin), spacing=spacing, counts=list(counts),
                 nodes=nodes, found=n_found, face_speed=largest, face_speeds=faces, wall_s=wall, out=out_path)
     if not quiet:

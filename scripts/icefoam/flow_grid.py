@@ -1,0 +1,112 @@
+"""The coupling grid file: a fluid field on a regular grid in the ship's frame, read by
+`fix fluid/force frozen_flow` (coupling/src/grid_field.cpp). Format and meaning:
+docs/reference/flow_grid.md. This module writes, reads and checks such files; the
+OpenFOAM side that fills one from a double-body solution is icefoam.hull_cfd.sample."""
+import hashlib
+import math
+
+import numpy as np
+
+MAGIC = "# icefoam flow grid 1"
+COLUMNS = ("ux", "uy", "uz", "gx", "gy", "gz")
+
+
+class FlowGridError(Exception):
+    pass
+
+
+def file_sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def write(path, origin, spacing, values, speed, hull_sha256, mirror_y, surface=0.0, comment=""):
+    """values: array (nz, ny, nx, 6) of ux uy uz gx gy gz (NaN where there is no water);
+    the rows go x fastest, then y, then z, as the C++ reader expects."""
+    values = np.asarray(values, dtype=float)
+    nz, ny, nx, nc = values.shape
+    if nc != len(COLUMNS):
+        raise FlowGridError("values need %d columns (%s), got %d" % (len(COLUMNS), " ".join(COLUMNS), nc))
+    with open(path, "w") as f:
+        f.write(MAGIC + "\n")
+        for line in comment.splitlines():
+            f.write("# %s\n" % line)
+        f.write("speed %r\n" % float(speed))
+        f.write("hull_sha256 %s\n" % hull_sha256)
+        f.write("surface %r\n" % float(surface))
+        f.write("mirror_y %d\n" % (1 if mirror_y else 0))
+        f.write("origin %r %r %r\n" % tuple(float(v) for v in origin))
+        f.write("spacing %r %r %r\n" % tuple(float(v) for v in spacing))
+        f.write("counts %d %d %d\n" % (nx, ny, nz))
+        f.write("columns %s\n" % " ".join(COLUMNS))
+        f.write("data\n")
+        np.savetxt(f, values.reshape(-1, nc), fmt="%.9g")
+
+
+def _header(f, path):
+    """Reads the header lines of the open file f up to 'data': a dict of word lists."""
+    first = f.readline().rstrip("\n")
+    if first != MAGIC:
+        raise FlowGridError("%s: not a flow grid file (first line %r, expected %r)" % (path, first, MAGIC))
+    header = {}
+    for line in f:
+        words = line.split()
+        if words == ["data"]:
+            return header
+        if words and not line.startswith("#"):
+            header[words[0]] = words[1:]
+    raise FlowGridError("%s: no 'data' line" % path)
+
+
+def read_header(path):
+    """The header without the data (speed and hull_sha256 parsed): enough for check_matches."""
+    with open(path) as f:
+        header = _header(f, path)
+    try:
+        return dict(header, speed=float(header["speed"][0]), hull_sha256=header["hull_sha256"][0])
+    except (KeyError, IndexError, ValueError):
+        raise FlowGridError("%s: the header lacks a valid 'speed' or 'hull_sha256' line" % path)
+
+
+def read(path):
+    """Returns a dict: speed, hull_sha256, surface, mirror_y, origin, spacing, counts
+    (nx, ny, nz) and values (nz, ny, nx, 6)."""
+    with open(path) as f:
+        header = _header(f, path)
+        data = np.loadtxt(f, ndmin=2)
+    nx, ny, nz = (int(v) for v in header["counts"])
+    if data.shape != (nx * ny * nz, len(COLUMNS)):
+        raise FlowGridError("%s: %d x %d numbers after 'data', expected %d x %d" % (
+            path, data.shape[0], data.shape[1], nx * ny * nz, len(COLUMNS)))
+    return dict(speed=float(header["speed"][0]), hull_sha256=header["hull_sha256"][0],
+                surface=float(header["surface"][0]), mirror_y=header["mirror_y"][0] == "1",
+                origin=[float(v) for v in header["origin"]], spacing=[float(v) for v in header["spacing"]],
+                counts=(nx, ny, nz), values=data.reshape(nz, ny, nx, len(COLUMNS)))
+
+
+def node_coordinates(grid):
+    """The node coordinates (x, y, z) as 1-D arrays."""
+    return [grid["origin"][a] + grid["spacing"][a] * np.arange(grid["counts"][a]) for a in range(3)]
+
+
+def face_speed(grid):
+    """Largest |u| (earth frame) on the faces through which undisturbed ice enters the grid:
+    the front (x max) and the sides (the far side only of a half grid). The water there
+    should be at rest, else the grid is too small. Not the aft face (the wake), the bottom
+    (along the keel) or the top layer (the surface)."""
+    speed = np.linalg.norm(grid["values"][..., :3], axis=-1)
+    faces = [speed[:, :, -1], speed[:, -1]]
+    if not grid["mirror_y"]:
+        faces.append(speed[:, 0])
+    return max(float(np.nanmax(f)) if np.isfinite(f).any() else 0.0 for f in faces)
+
+
+def check_matches(grid, path, speed, hull_stl):
+    """Refuses a grid made for another speed or hull (FlowGridError naming both)."""
+    if not math.isclose(grid["speed"], speed, rel_tol=1e-6, abs_tol=1e-9):
+        raise FlowGridError("%s holds the flow at %.6g m/s; this run's ship speed is %.6g m/s: make the "
+                            "field at this speed (scripts/sample_flow.py)" % (path, grid["speed"], speed))
+    sha = file_sha256(hull_stl)
+    if grid["hull_sha256"] != sha:
+        raise FlowGridError("%s was made around another hull (sha256 %s...); this run's %s has %s...: make "
+                            "the field around this hull" % (path, grid["hull_sha256"][:12], hull_stl, sha[:12]))
