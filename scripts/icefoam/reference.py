@@ -6,6 +6,10 @@ NI_2020 = {
     (5.0, 1.5): {"Ni et al. 2020, simulation": 1.9e6, "ice tank (Huang et al. 2018, full scale)": 2.0e6},
 }
 
+# speed in kn -> the paper's water resistance of the hull in open calm water (N): Table 2,
+# mesh 3 (3.5 m basic size, 1.63 M cells), the mesh its ice cases use
+NI_2020_WATER = {5.0: 1.05e5}
+
 
 def published(speed_kn, thickness, tol=0.02):
     """The published mean ice resistances {label: N} at this speed and thickness (within

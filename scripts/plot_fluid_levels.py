@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""The paper's Figures 10a and 10b for one case at several fluid levels: (a) the water
+resistance of the hull, (b) the ice resistance, side by side, from completed runs of the
+same case (DEM/post/resistance.txt, summary.json; at fluid_level frozen the water
+resistance is the double body's, CFD/runInfo.json, constant in time; still water has none).
+Ice resistance drawn as its 1 s running mean with the mean over the averaging window;
+the published values of Ni et al. (2020) as lines. With --page PAGE it also writes a table
+of the runs (means, maxima, broken bonds, DEM wall time) into the script's section there.
+Usage: plot_fluid_levels.py --run LABEL CASE_DIR [--run LABEL CASE_DIR ...] --out FIGURE.png [--page PAGE]"""
+import argparse
+import json
+import os
+import re
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from icefoam import reference, report
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "CASE_DIR"), required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--page")
+    a = parser.parse_args()
+    rows = ["| run | fluid level | mean ice resistance (MN) | max (MN) | bonds broken | water resistance (kN) | "
+            "DEM loop time (s, ranks) | commit |", "|---|---|---|---|---|---|---|---|"]
+    fig, (ax_w, ax_i) = plt.subplots(1, 2, figsize=(12, 4.5))
+    speed_kn = thickness = None
+    for label, case in a.run:
+        post = os.path.join(case, "DEM", "post")
+        with open(os.path.join(post, "summary.json")) as f:
+            s = json.load(f)
+        speed_kn, thickness = s["speed_kn"], s["thickness_m"]
+        t, fx = np.loadtxt(os.path.join(post, "resistance.txt"), usecols=(0, 2), unpack=True)
+        n = max(1, int(round(1.0 / np.median(np.diff(t)))))
+        running = np.convolve(-fx, np.ones(n) / n, mode="valid")
+        line, = ax_i.plot(t[n - 1:], running / 1e6, lw=1, label="%s (1 s running mean)" % label)
+        lo, hi = s["t_bow_in_s"], s["t_far_edge_s"]
+        sem = " +- %.2f" % (s["mean_standard_error_N"] / 1e6) if "mean_standard_error_N" in s else ""
+        ax_i.hlines(s["mean_ice_resistance_N"] / 1e6, lo, hi, colors=line.get_color(), lw=2.5,
+                    label="%s: mean %.2f%s MN" % (label, s["mean_ice_resistance_N"] / 1e6, sem))
+        cfd = os.path.join(case, "CFD", "runInfo.json")
+        level = json.load(open(os.path.join(post, "run.json")))["parameters"].get("fluid_level", "still")
+        R = json.load(open(cfd))["R"] if level == "frozen" and os.path.isfile(cfd) else None
+        record = json.load(open(os.path.join(post, "run.json")))
+        rows.append("| %s | %s | %.3f +- %.3f | %.2f | %d | %s | %s | %s |" % (
+            label, level, s["mean_ice_resistance_N"] / 1e6, s.get("mean_standard_error_N", float("nan")) / 1e6,
+            s["max_ice_resistance_N"] / 1e6, s["bonds_broken"], "%.1f" % (R / 1e3) if R else "-",
+            loop_time(os.path.join(case, "DEM", "log.liggghts"), record["ranks"]), record["commit"]))
+        if R is not None:
+            ax_w.plot([t[0], t[-1]], [R / 1e3, R / 1e3], color=line.get_color(), lw=2,
+                      label="%s: double body %.1f kN (constant)" % (label, R / 1e3))
+        elif level == "still":
+            ax_w.plot([t[0], t[-1]], [0, 0], color=line.get_color(), lw=2, ls=":",
+                      label="%s: no water resistance in still water" % label)
+    for name, value in reference.published(speed_kn, thickness).items():
+        ax_i.axhline(value / 1e6, color="k", ls="--" if "simulation" in name else "-.", lw=1,
+                     label="%s %.2g MN" % (name, value / 1e6))
+    water = reference.NI_2020_WATER.get(speed_kn)
+    if water:
+        ax_w.axhline(water / 1e3, color="k", ls="--", lw=1, label="Ni et al. 2020, Table 2: %.0f kN" % (water / 1e3))
+    ax_w.set(xlabel="time (s)", ylabel="water resistance (kN)", title="(a) water resistance, %g kn" % speed_kn)
+    ax_i.set(xlabel="time (s)", ylabel="ice resistance (MN)",
+             title="(b) ice resistance, %g kn, %.2g m ice" % (speed_kn, thickness))
+    for ax in (ax_w, ax_i):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=120)
+    print("plot_fluid_levels: wrote %s" % a.out)
+    table = "\n".join(rows)
+    print(table)
+    if a.page:
+        report.write_section(a.page, "plot_fluid_levels.py", "![fluid levels](%s)\n\n%s" % (
+            os.path.relpath(a.out, os.path.dirname(a.page)), table))
+
+
+def loop_time(log, ranks):
+    """LIGGGHTS's loop time of the run (the last 'Loop time' line of its log) and its ranks."""
+    found = re.findall(r"Loop time of (\S+) on", open(log, errors="replace").read()) if os.path.isfile(log) else []
+    return "%.0f (%d)" % (float(found[-1]), ranks) if found else "-"
+
+
+if __name__ == "__main__":
+    main()
