@@ -7,13 +7,14 @@ run --jobs at a time on --np ranks each (jobs x np should not exceed the cores).
 already complete are skipped, stopped ones resumed: the same command continues a matrix
 that was stopped (SIGTERM or Ctrl-C stops every member resumably). The report (summary.json,
 report.md, resistance_vs_speed.png, resistance_vs_thickness.png) goes to --report
-(default docs/regression at the paper's resolution, OUT/report otherwise).
+(default docs/regression/LEVEL at the paper's resolution, OUT/LEVEL/report otherwise; the
+members run in OUT/LEVEL).
 
 Resolutions: paper (cases/ship_5kn_1.5m: 0.75 m spheres, random packing, 100 x 120 m; tens
 of minutes to hours per member on 2 cores) and smoke (cases/ship_smoke, seconds: to test
 the machinery; 1.5 m ice only).
 
-Usage: run_matrix.py [--level still] [--resolution paper|smoke] [--studies validation speed thickness]
+Usage: run_matrix.py [--level still|frozen] [--resolution paper|smoke] [--studies validation speed thickness]
                      [--members 3] [--np 2] [--jobs 1] [--out runs/matrix] [--report DIR] [--report-only]"""
 import argparse
 import os
@@ -24,7 +25,7 @@ from icefoam import case, matrix, paths
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--level", default="still", help="fluid level: still (frozen and live: issue 14)")
+    ap.add_argument("--level", default="still", help="fluid level: still or frozen (live: not built)")
     ap.add_argument("--resolution", choices=sorted(matrix.RESOLUTIONS), default="paper")
     ap.add_argument("--studies", nargs="+", choices=sorted(matrix.STUDIES), default=sorted(matrix.STUDIES))
     ap.add_argument("--members", type=int, default=3, help="packings per case (default 3)")
@@ -39,17 +40,18 @@ def main():
     if a.jobs * a.np > os.cpu_count():
         print("run_matrix: warning: %d jobs x %d ranks exceed the %d cores: the members share them"
               % (a.jobs, a.np, os.cpu_count()), file=sys.stderr)
-    report = a.report or (os.path.join(paths.ROOT, "docs", "regression") if a.resolution == "paper"
-                          else os.path.join(a.out, "report"))
+    out = os.path.join(a.out, a.level)     # each level's members apart
+    report = a.report or (os.path.join(paths.ROOT, "docs", "regression", a.level) if a.resolution == "paper"
+                          else os.path.join(out, "report"))
     failed = []
     if not a.report_only:
         try:
-            failed = matrix.run(a.out, a.level, a.resolution, a.studies, a.members, a.np, a.jobs)
+            failed = matrix.run(out, a.level, a.resolution, a.studies, a.members, a.np, a.jobs)
         except case.CaseError as e:
             sys.exit("run_matrix: error: %s" % e)
-    matrix.write_report(report, matrix.gather(a.out, a.studies, a.members), a.level, a.resolution)
+    matrix.write_report(report, matrix.gather(out, a.studies, a.members), a.level, a.resolution)
     print("run_matrix: report in %s" % report)
-    matrix.main_summary(a.out, failed)
+    matrix.main_summary(out, failed)
     sys.exit(1 if failed else 0)
 
 

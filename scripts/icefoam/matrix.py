@@ -24,7 +24,7 @@ STUDIES = {"validation": [(3.0, 1.5), (5.0, 1.5)],
 # base case of each resolution: paper = the paper's spheres and sheet; smoke = the CI case
 # (1.5 m spheres, one HCP layer: only 1.5 m ice, a few seconds), to test the machinery
 RESOLUTIONS = {"paper": "ship_5kn_1.5m", "smoke": "ship_smoke"}
-LEVELS = ("still",)          # frozen and live: the coupling of issue 14
+LEVELS = ("still", "frozen")   # live: not built (issue 14)
 
 
 def entries(studies):
@@ -60,7 +60,7 @@ def member_dir(out, speed_kn, thickness, member):
     return os.path.join(out, label(speed_kn, thickness), "m%d" % member)
 
 
-def command(out, resolution, speed_kn, thickness, member, np_):
+def command(out, level, resolution, speed_kn, thickness, member, np_):
     """The run_ship_case.py command of a member: fresh, resumed or none (already complete)."""
     folder = member_dir(out, speed_kn, thickness, member)
     dem = os.path.join(folder, "DEM")
@@ -75,14 +75,15 @@ def command(out, resolution, speed_kn, thickness, member, np_):
         return base + ["--resume"]
     if not os.path.isdir(dem):
         ship_run.copy_case(RESOLUTIONS[resolution], folder)
-    return base + ["--force", "--np", str(np_)] + sum((["--var", n, v] for n, v in
-                                                       overrides(resolution, speed_kn, thickness, member)), [])
+    # at the frozen level each member solves its own double body (about 25 s on 2 cores at h = 2 m)
+    return base + ["--force", "--np", str(np_), "--var", "fluid_level", level] + sum(
+        (["--var", n, v] for n, v in overrides(resolution, speed_kn, thickness, member)), [])
 
 
 def run(out, level, resolution, studies, members, np_, jobs):
     """Runs every member not yet complete, jobs at a time; returns the failed members."""
     if level not in LEVELS:
-        raise case.CaseError("fluid level %s: only %s is built (frozen and live need the coupling, issue 14)"
+        raise case.CaseError("fluid level %s: only %s are built (live: issue 14)"
                              % (level, ", ".join(LEVELS)))
     if resolution == "smoke" and any(h != 1.5 for _, h in entries(studies)):
         raise case.CaseError("the smoke resolution (one layer of 1.5 m spheres) makes only 1.5 m ice: "
@@ -97,7 +98,7 @@ def run(out, level, resolution, studies, members, np_, jobs):
             p.send_signal(signal.SIGTERM)
     previous = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGINT)}
     try:
-        failed = _run_queue(out, resolution, np_, jobs, queue, running)
+        failed = _run_queue(out, level, resolution, np_, jobs, queue, running)
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
@@ -107,12 +108,12 @@ def run(out, level, resolution, studies, members, np_, jobs):
     return failed
 
 
-def _run_queue(out, resolution, np_, jobs, queue, running):
+def _run_queue(out, level, resolution, np_, jobs, queue, running):
     failed = []
     while queue or running:
         while queue and len(running) < jobs:
             v, h, k = queue.pop(0)
-            cmd = command(out, resolution, v, h, k, np_)
+            cmd = command(out, level, resolution, v, h, k, np_)
             if cmd is None:
                 print("matrix: %s member %d complete" % (label(v, h), k), flush=True)
                 continue
@@ -149,7 +150,9 @@ def gather(out, studies, members):
                 continue
             wall = time.mktime(time.strptime(r["completed"][:19], "%Y-%m-%dT%H:%M:%S")) - \
                 time.mktime(time.strptime(r["started"][:19], "%Y-%m-%dT%H:%M:%S"))
-            found.append({"member": k, "mean_ice_resistance_N": s["mean_ice_resistance_N"],
+            cfd = os.path.join(member_dir(out, v, h, k), "CFD", "runInfo.json")
+            water = json.load(open(cfd))["R"] if os.path.isfile(cfd) else None   # the double body (frozen)
+            found.append({"member": k, "mean_ice_resistance_N": s["mean_ice_resistance_N"], "water_resistance_N": water,
                           "max_ice_resistance_N": s["max_ice_resistance_N"],
                           "mean_standard_error_N": s.get("mean_standard_error_N"), "bonds_broken": s["bonds_broken"],
                           "window": "half_window_means_N" in s, "basis": s["basis"], "thickness_m": s["thickness_m"],
@@ -167,7 +170,7 @@ def gather(out, studies, members):
                       found[0]["mean_standard_error_N"],
                       "max_ice_resistance_N": float(maxima.mean()),
                       "max_standard_error_N": float(maxima.std(ddof=1) / math.sqrt(n)) if n > 1 else None,
-                      "water_resistance_N": None,
+                      "water_resistance_N": found[0]["water_resistance_N"],
                       "lindqvist_N": found[0]["lindqvist_N"], "published_N": reference.published(v, h),
                       "wall_s": float(np.mean([m["wall_s"] for m in found])), "cores": found[0]["cores"],
                       "commit": found[0]["commit"], "all_windows": all(m["window"] for m in found)})
@@ -247,8 +250,15 @@ def write_report(folder, cases, level, resolution):
             (c["mean_standard_error_N"] or 0) / 1e6, c["max_ice_resistance_N"] / 1e6, c["lindqvist_N"] / 1e6,
             ", ".join("%.1f" % (v / 1e6) for v in c["published_N"].values()) or "-",
             "yes" if c["all_windows"] else "no: since contact", c["wall_s"], c["cores"]))
-    lines += ["", "Water resistance: none at the still-water level (the hull CFD runs on its own: "
-              "docs/validation/hull_cfd_grid_study.md).", "", "![against speed](resistance_vs_speed.png) "
+    if level == "still":
+        water = ("Water resistance: none at the still-water level (the hull CFD runs on its own: "
+                 "docs/validation/hull_cfd_grid_study.md).")
+    else:
+        water = "Water resistance (the double body of member 0; Ni et al. 2020, Table 2: %s): %s." % (
+            ", ".join("%g kn %.0f kN" % (v, r / 1e3) for v, r in sorted(reference.NI_2020_WATER.items())),
+            "; ".join("%g kn, %g m: %s" % (c["speed_kn"], c["thickness_m"], "%.1f kN" % (c["water_resistance_N"] / 1e3)
+                                          if c.get("water_resistance_N") else "-") for c in cases))
+    lines += ["", water, "", "![against speed](resistance_vs_speed.png) "
               "![against thickness](resistance_vs_thickness.png)", "", "## Where we agree and where we do not", ""]
     lines += statements(cases, found)
     with open(os.path.join(folder, "report.md"), "w") as f:

@@ -244,6 +244,22 @@ def make_flow(dem, params, values, np_):
     params["flow_grid"] = "flow_grid.dat"
 
 
+def check_given_flow_grid(params, values):
+    """A flow_grid given by the user must have been made around this case's hull: checked on
+    the hull made aside, before anything of an earlier run is touched."""
+    if "flow_grid" not in values:
+        return
+    aside = tempfile.mkdtemp(prefix="hull_check_")
+    try:
+        make_hull(aside, params, values)
+        flow_grid.check_matches(flow_grid.read_header(values["flow_grid"]), values["flow_grid"],
+                                case.ship_speed(params), os.path.join(aside, "hull.stl"))
+    except flow_grid.FlowGridError as e:
+        raise CaseError("flow_grid (--var): %s" % e)
+    finally:
+        shutil.rmtree(aside)
+
+
 def case_box(params, hull):
     """The simulation box: it holds the sheet and the hull over its whole path."""
     L, W = case.number(params, "sheet_length"), case.number(params, "sheet_width")
@@ -498,6 +514,7 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
     else:
         _, params, values = load(case_dir, overrides)
         check_geometry(values)
+        check_given_flow_grid(params, values)
         earlier = read_record(dem)
         if not force and earlier and earlier.get("status") == "complete" and \
                 earlier.get("inputs") == inputs_key(dem, overrides):

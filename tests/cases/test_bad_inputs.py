@@ -73,6 +73,10 @@ open_stl = stl_file("open.stl", cube[:-1])
 # a flow grid made at 1 m/s (the smoke case runs at 5 kn)
 slow_grid = os.path.join(work, "slow.grid")
 flow_grid.write(slow_grid, (0, 0, -2), (1, 1, 1), np.zeros((2, 2, 2, 6)), 1.0, "0" * 64, mirror_y=True)
+# one at the smoke case's speed, made around another hull
+other_hull_grid = os.path.join(work, "other_hull.grid")
+flow_grid.write(other_hull_grid, (0, 0, -2), (1, 1, 1), np.zeros((2, 2, 2, 6)), 5 * 1852.0 / 3600.0, "0" * 64,
+                mirror_y=True)
 V = "--var"
 RUNNER_CASES = [
     ("a misspelt variable name", [V, "speed_kt", "3"], "--var speed_kt: no such case variable; did you mean speed_kn"),
@@ -121,6 +125,8 @@ RUNNER_CASES = [
      "flow_grid = %s (--var): no such file" % os.path.join(work, "none.grid")),
     ("a flow grid of another speed", [V, "fluid_level", "frozen", V, "flow_grid", slow_grid],
      "holds the flow at 1 m/s (1.94 kn), but speed_kn = 5"),
+    ("a flow grid of another hull", [V, "fluid_level", "frozen", V, "flow_grid", other_hull_grid],
+     "was made around another hull (sha256 000000000000...)"),
 ]
 before = tree(case)
 for label, args, expect in RUNNER_CASES:

@@ -15,10 +15,11 @@ import sys
 
 from icefoam import testing
 
-root, work = sys.argv[1], os.path.join(sys.argv[2], "matrix")
-shutil.rmtree(work, ignore_errors=True)
+root, out = sys.argv[1], os.path.join(sys.argv[2], "matrix")
+shutil.rmtree(out, ignore_errors=True)
+work = os.path.join(out, "still")      # run_matrix keeps each level's members apart
 CMD = ["/usr/bin/python3", os.path.join(root, "scripts", "run_matrix.py"), "--resolution", "smoke", "--studies",
-       "validation", "--members", "1", "--np", "2", "--out", work]
+       "validation", "--members", "1", "--np", "2", "--out", out]
 p = subprocess.run(CMD, capture_output=True, text=True, errors="replace")
 print(p.stdout[-1500:], p.stderr[-1500:])
 testing.check(p.returncode == 0, "the matrix runs", "exit %d" % p.returncode)
@@ -44,6 +45,6 @@ testing.check(again.returncode == 0 and again.stdout.count("complete") == 2 and 
 testing.check(json.load(open(os.path.join(work, "report", "summary.json")))["cases"] == summary["cases"],
               "... and reports the same numbers")
 bad = subprocess.run(CMD + ["--level", "live"], capture_output=True, text=True, errors="replace")
-testing.check(bad.returncode != 0 and "only still is built" in bad.stderr, "an unbuilt fluid level is refused",
+testing.check(bad.returncode != 0 and "only still, frozen are built" in bad.stderr, "an unbuilt fluid level is refused",
               bad.stderr.strip()[-120:])
 testing.finish()
