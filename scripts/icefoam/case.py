@@ -87,6 +87,8 @@ VARIABLES = {
     "common": V("", "the shared model's folder (Allrun passes its absolute path)", "path"),
     "bond_damping": V("", "fraction of critical damping of each bond mode", lo=0, hi=1, group="model"),
     "bond_weibull": V("", "Weibull modulus of the bond strengths: 0 (all equal) or >= 1", lo=0, hi=100, group="model"),
+    "bond_radius_factor": V("", "bond radius / the smaller sphere's radius (the paper's R_eq: 0.5)", lo=0, hi=1,
+                            open_lo=True, group="model"),
     "fluid_level": V("", "the water: still (flat, at rest) or frozen (the steady double-body flow around the hull, "
                      "carried with the ship; docs/reference/flow_grid.md)", "choice", choices=("still", "frozen"),
                      group="model"),

@@ -31,6 +31,7 @@ from .case import CaseError
 REQUIRED = ("speed_kn", "diameter", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
 # the shared model's optional variables: default and where it is set
 MODEL_DEFAULTS = {"bond_damping": ("0", "cases/common/DEM/in.bonds"), "bond_weibull": ("0", "cases/common/DEM/in.bonds"),
+                  "bond_radius_factor": ("1", "cases/common/DEM/in.bonds"),
                   "fluid_level": ("still", "cases/common/DEM/in.ship_in_ice"),
                   "flow_cell_size": ("2", "scripts/icefoam/ship_run.py")}
 MADE_BY_A_RUN = ("post", "hull.stl", "hull.json", "ice.data", "ice.json", "ice_packing", "flow_grid.dat")
