@@ -248,7 +248,7 @@ void FixFluidForce::check_grid()
   if (comm->me == 0) {
     char msg[400];
     snprintf(msg, sizeof(msg), "Fix fluid/force: frozen_flow grid of %ld nodes, x [%g, %g] y [%g, %g] z [%g, %g] "
-             "now; %.0f of %.0f particles over it; largest flow speed on its outer faces %.3g m/s\n",
+             "now; %.0f of %.0f particles over it; largest flow speed on its front and side faces %.3g m/s\n",
              grid->nodes(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z(), all[1], all[0], grid->faceSpeed());
     if (screen) fputs(msg, screen);
     if (logfile) fputs(msg, logfile);

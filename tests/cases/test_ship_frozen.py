@@ -3,7 +3,7 @@
 steady double body around the case's hull (h = 2 m mesh, 12 559 cells), samples it onto the
 coupling grid and runs the DEM in that flow, carried with the ship. Checks:
  - the run completes and writes the same output files as the still-water level;
- - the grid covers the whole sheet at the start and the flow on its outer faces is below
+ - the grid covers the whole sheet at the start and the flow on its front and side faces is below
    0.05 V (a body of breadth B disturbs potential flow by ~(B / 2r)^2 at distance r: 0.04
    at the grid's far side, 2.5 B from the centre line);
  - halving the fluid step (fluid_every 10 -> 5, the flow grid of the first run reused by
@@ -54,12 +54,12 @@ testing.check(outputs == expected, "the same output files as in still water", " 
 
 log = open(os.path.join(a_dir, "DEM", "log.liggghts"), errors="replace").read()
 found = re.search(r"Fix fluid/force: frozen_flow grid .*; (\d+) of (\d+) particles over it; largest flow speed on its "
-                  r"outer faces (\S+) m/s", log)
+                  r"front and side faces (\S+) m/s", log)
 V = case_module.KNOT * 5
 if found:
     over, total, face = int(found.group(1)), int(found.group(2)), float(found.group(3))
     testing.check(over == total > 0, "every particle lies over the flow grid at the start", found.group(0))
-    testing.check(face < 0.05 * V, "flow on the grid's outer faces below 0.05 V", "%.3g m/s = %.3f V" % (face, face / V))
+    testing.check(face < 0.05 * V, "flow on the grid's front and side faces below 0.05 V", "%.3g m/s = %.3f V" % (face, face / V))
 else:
     testing.check(False, "the DEM log reports the flow grid")
 
