@@ -145,16 +145,6 @@ def check_consistency(values, where):
                                                    where["fluid_level"]))
     elif "flow_grid" in v and not os.path.isfile(v["flow_grid"]):
         errors.append("flow_grid = %s (%s): no such file" % (v["flow_grid"], where["flow_grid"]))
-    elif "flow_grid" in v:
-        try:
-            made_at = flow_grid.read_header(v["flow_grid"])["speed"]
-        except flow_grid.FlowGridError as e:
-            errors.append("flow_grid (%s): %s" % (where["flow_grid"], e))
-        else:
-            if not math.isclose(made_at, speed, rel_tol=1e-6):
-                errors.append("flow_grid = %s (%s) holds the flow at %.6g m/s (%.3g kn), but speed_kn = %g (%s): "
-                              "make the field at this speed" % (v["flow_grid"], where["flow_grid"], made_at,
-                                                               made_at / case.KNOT, v["speed_kn"], where["speed_kn"]))
     if errors:
         raise CaseError("; ".join(errors))
 
@@ -246,8 +236,8 @@ def make_flow(dem, params, values, np_):
 
 
 def check_given_flow_grid(params, values):
-    """A flow_grid given by the user must have been made around this case's hull: checked on
-    the hull made aside, before anything of an earlier run is touched."""
+    """A flow_grid given by the user must have been made at this speed around this case's
+    hull: checked on the hull made aside, before anything of an earlier run is touched."""
     if "flow_grid" not in values:
         return
     aside = tempfile.mkdtemp(prefix="hull_check_")

@@ -124,7 +124,7 @@ RUNNER_CASES = [
     ("a missing flow grid", [V, "fluid_level", "frozen", V, "flow_grid", os.path.join(work, "none.grid")],
      "flow_grid = %s (--var): no such file" % os.path.join(work, "none.grid")),
     ("a flow grid of another speed", [V, "fluid_level", "frozen", V, "flow_grid", slow_grid],
-     "holds the flow at 1 m/s (1.94 kn), but speed_kn = 5"),
+     "holds the flow at 1 m/s; this run's ship speed is 2.57222 m/s"),
     ("a flow grid of another hull", [V, "fluid_level", "frozen", V, "flow_grid", other_hull_grid],
      "was made around another hull (sha256 000000000000...)"),
 ]
