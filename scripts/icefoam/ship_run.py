@@ -29,11 +29,21 @@ from . import report, stl
 from .case import CaseError
 
 REQUIRED = ("speed_kn", "diameter", "packing", "sheet_length", "sheet_width", "start_gap", "run_time", "dt")
-# the shared model's optional variables: default and where it is set
-MODEL_DEFAULTS = {"bond_damping": ("0", "cases/common/DEM/in.bonds"), "bond_weibull": ("0", "cases/common/DEM/in.bonds"),
-                  "bond_radius_factor": ("1", "cases/common/DEM/in.bonds"),
-                  "fluid_level": ("still", "cases/common/DEM/in.ship_in_ice"),
-                  "flow_cell_size": ("2", "scripts/icefoam/ship_run.py")}
+
+
+def _model_defaults():
+    """{name: (default, where)} of the shared model's optional variables: the 'variable NAME
+    index VALUE' lines of its files, and the runner's own (flow_cell_size)."""
+    found = {}
+    for name in ("in.bonds", "in.ship_in_ice"):
+        for var, value in case.read_variables(os.path.join(paths.COMMON_DEM, name)).items():
+            if var in case.VARIABLES and case.VARIABLES[var].group == "model":
+                found[var] = (value, "cases/common/DEM/" + name)
+    found["flow_cell_size"] = ("2", "scripts/icefoam/ship_run.py")   # h of the double body (hull_cfd_grid_study)
+    return found
+
+
+MODEL_DEFAULTS = _model_defaults()
 MADE_BY_A_RUN = ("post", "hull.stl", "hull.json", "ice.data", "ice.json", "ice_packing", "flow_grid.dat")
 FLOW_CACHE = "flow_grid.dat"   # in the case's CFD/: the sampled double body, reused while hull and speed match
 HULL_OPTIONS = {"hull_length": "--length", "hull_breadth": "--breadth", "hull_draught": "--draught",
