@@ -8,10 +8,8 @@ particles slower than 1 mm/s and than 1 % of the ship speed.
 Prints a markdown table; with --out PAGE it replaces the script's section there.
 Usage: bench_ice_motion.py CASE_DIR [--out docs/validation/ice_motion.md]"""
 import argparse
-import glob
 import json
 import os
-import re
 
 import numpy as np
 
@@ -33,11 +31,9 @@ def main():
     params, V = record["parameters"], record["ship_speed_m_s"]
     dt, gap, lc = float(params["dt"]), float(params["start_gap"]), summary["characteristic_length_m"]
     side = 0.5 * breadth + 2 * lc
-    dumps = sorted(glob.glob(os.path.join(post, "ice_[0-9]*.vtk")), key=lambda p: int(re.findall(r"(\d+)\.vtk$", p)[0]))
     rows = ["| t (s) | stem x (m) | region | particles | rms v_z (m/s) | rms v_xy (m/s) | < 1 mm/s | < 0.01 V |",
             "|---|---|---|---|---|---|---|---|"]
-    for path in dumps[1:]:
-        step = int(re.findall(r"(\d+)\.vtk$", path)[0])
+    for step, path in liggghts.vtk_series(post, "ice_")[1:]:
         t = step * dt
         stem = -gap + V * t
         d = liggghts.read_vtk(path)

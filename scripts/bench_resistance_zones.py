@@ -20,39 +20,12 @@ crushing, bending and submersion parts.
 Prints markdown; with --out PAGE it replaces the script's section there.
 Usage: bench_resistance_zones.py CASE_DIR [--out docs/validation/ship_5kn_1.5m.md]"""
 import argparse
-import glob
 import json
 import os
-import re
 
 import numpy as np
 
-from icefoam import lindqvist, report
-
-
-def read_hull_vtk(path):
-    """(triangles (n, 3, 3), {field: per-triangle array}) of a LIGGGHTS mesh/vtk dump."""
-    with open(path, errors="replace") as f:
-        tokens = f.read().split()
-    i = tokens.index("POINTS")
-    n = int(tokens[i + 1])
-    pts = np.array(tokens[i + 3:i + 3 + 3 * n], float).reshape(n, 3)
-    j = tokens.index("POLYGONS")                   # VTK 5.1: OFFSETS then CONNECTIVITY
-    m = int(tokens[j + 1])
-    o = tokens.index("OFFSETS")
-    offsets = np.array(tokens[o + 2:o + 2 + m], int)
-    c = tokens.index("CONNECTIVITY")
-    conn = np.array(tokens[c + 2:c + 2 + offsets[-1]], int)
-    if not np.all(np.diff(offsets) == 3):
-        raise ValueError("%s: not all polygons are triangles" % path)
-    tris = conn.reshape(-1, 3)
-    tris = pts[tris]
-    fields = {}
-    for name in ("normal_stress_average", "shear_stress_average"):
-        a = tokens.index(name)
-        count = int(tokens[a + 2])
-        fields[name] = np.array(tokens[a + 4:a + 4 + count], float)
-    return tris, fields
+from icefoam import liggghts, lindqvist, report
 
 
 def main():
@@ -72,12 +45,11 @@ def main():
     zones = ("stem", "bow shoulders", "parallel body and stern", "flat bottom")
     sums = {z: np.zeros(2) for z in zones}
     checks, used = [], 0
-    for path in sorted(glob.glob(os.path.join(post, "hull_[0-9]*.vtk")), key=lambda p: int(re.findall(r"(\d+)\.vtk", p)[0])):
-        step = int(re.findall(r"(\d+)\.vtk", path)[0])
+    for step, path in liggghts.vtk_series(post, "hull_"):
         t = step * dt
         if not (s["t_bow_in_s"] <= t <= s["t_far_edge_s"]):
             continue
-        tris, f = read_hull_vtk(path)
+        tris, f = liggghts.read_mesh_vtk(path)
         stem = -gap + V * t
         cross = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
         area = 0.5 * np.linalg.norm(cross, axis=1)

@@ -86,26 +86,48 @@ def read_table(path):
     return np.loadtxt(path, comments="#", ndmin=2)
 
 
-def read_vtk(path):
-    """A particle dump of 'dump custom/vtk' (legacy ASCII POLYDATA: POINTS, then
-    POINT_DATA with a FIELD of named arrays): {'x': (n, 3) positions, name: (n,) or
-    (n, k) array for every field array}."""
-    tokens = open(path).read().split()
+def _field_arrays(tokens, i, n, path):
+    """{name: (n,) or (n, k) array} of the FIELD block starting at tokens[i] ('FIELD'), n tuples each."""
     out = {}
-    i = tokens.index("POINTS")
-    n = int(tokens[i + 1])
-    out["x"] = np.array(tokens[i + 3:i + 3 + 3 * n], dtype=float).reshape(n, 3)
-    i = tokens.index("FIELD", i)
     arrays = int(tokens[i + 2])
     i += 3
     for _ in range(arrays):
         name, width, count = tokens[i], int(tokens[i + 1]), int(tokens[i + 2])
         if count != n:
-            raise ValueError("%s: array %s has %d tuples for %d points" % (path, name, count, n))
+            raise ValueError("%s: array %s has %d tuples for %d items" % (path, name, count, n))
         values = np.array(tokens[i + 4:i + 4 + width * n], dtype=float)
         out[name] = values.reshape(n, width) if width > 1 else values
         i += 4 + width * n
     return out
+
+
+def read_vtk(path):
+    """A particle dump of 'dump custom/vtk' (legacy ASCII POLYDATA: POINTS, then
+    POINT_DATA with a FIELD of named arrays): {'x': (n, 3) positions, name: (n,) or
+    (n, k) array for every field array}."""
+    tokens = open(path).read().split()
+    i = tokens.index("POINTS")
+    n = int(tokens[i + 1])
+    out = {"x": np.array(tokens[i + 3:i + 3 + 3 * n], dtype=float).reshape(n, 3)}
+    out.update(_field_arrays(tokens, tokens.index("FIELD", i), n, path))
+    return out
+
+
+def read_mesh_vtk(path):
+    """A triangle-mesh dump of 'dump mesh/vtk' (VTK 5.1 POLYDATA: POINTS, POLYGONS as OFFSETS
+    and CONNECTIVITY, CELL_DATA with a FIELD): (triangles (m, 3, 3), {name: per-triangle array})."""
+    tokens = open(path, errors="replace").read().split()
+    i = tokens.index("POINTS")
+    n = int(tokens[i + 1])
+    points = np.array(tokens[i + 3:i + 3 + 3 * n], dtype=float).reshape(n, 3)
+    m = int(tokens[tokens.index("POLYGONS") + 1])
+    o = tokens.index("OFFSETS")
+    offsets = np.array(tokens[o + 2:o + 2 + m], dtype=int)
+    if not np.all(np.diff(offsets) == 3):
+        raise ValueError("%s: not all polygons are triangles" % path)
+    c = tokens.index("CONNECTIVITY")
+    triangles = points[np.array(tokens[c + 2:c + 2 + offsets[-1]], dtype=int).reshape(-1, 3)]
+    return triangles, _field_arrays(tokens, tokens.index("FIELD", c), m - 1, path)
 
 
 def vtk_series(folder, prefix="ice_"):
