@@ -9,19 +9,11 @@ Usage: bench_rank_speedup.py CASE_DIR [--steps 2000] [--stages 0.25 1] [--out do
 import argparse
 import json
 import os
-import re
 import shutil
 import subprocess
 import tempfile
 
 from icefoam import liggghts, paths, report, ship_run
-
-
-def loop_time(log):
-    text = open(log, errors="replace").read()
-    total = float(re.findall(r"Loop time of (\S+) on", text)[-1])
-    parts = {k: float(v) for k, v in re.findall(r"(Pair|Neigh|Comm|Outpt|Other)\s+time \(%\) = (\S+)", text)[-5:]}
-    return total, parts
 
 
 def main():
@@ -61,7 +53,7 @@ def main():
                     cmd += ["-var", name, value]
             subprocess.run(cmd, cwd=work, env=dict(os.environ, **liggghts.MPI_ENV), check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-            times[np_] = loop_time(os.path.join(work, "log.np%d" % np_))
+            times[np_] = liggghts.loop_time(os.path.join(work, "log.np%d" % np_))
         (t1, _), (t2, parts) = times[1], times[2]
         rows.append("| %.2f | %d | %.1f | %.1f | %.2f | %.1f / %.1f / %.1f |" % (
             start * dt, a.steps, t1, t2, t1 / t2, parts["Pair"], parts["Other"], parts["Comm"]))

@@ -10,14 +10,13 @@ Usage: plot_fluid_levels.py --run LABEL CASE_DIR [--run LABEL CASE_DIR ...] --ou
 import argparse
 import json
 import os
-import re
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from icefoam import reference, report
+from icefoam import liggghts, reference, report
 
 
 def main():
@@ -47,10 +46,13 @@ def main():
         level = json.load(open(os.path.join(post, "run.json")))["parameters"].get("fluid_level", "still")
         R = json.load(open(cfd))["R"] if level == "frozen" and os.path.isfile(cfd) else None
         record = json.load(open(os.path.join(post, "run.json")))
+        log = os.path.join(case, "DEM", "log.liggghts")
+        timing = liggghts.loop_time(log) if os.path.isfile(log) else None
+        loop = "%.0f (%d)" % (timing[0], record["ranks"]) if timing else "-"
         rows.append("| %s | %s | %.3f +- %.3f | %.2f | %d | %s | %s | %s |" % (
             label, level, s["mean_ice_resistance_N"] / 1e6, s.get("mean_standard_error_N", float("nan")) / 1e6,
             s["max_ice_resistance_N"] / 1e6, s["bonds_broken"], "%.1f" % (R / 1e3) if R else "-",
-            loop_time(os.path.join(case, "DEM", "log.liggghts"), record["ranks"]), record["commit"]))
+            loop, record["commit"]))
         if R is not None:
             ax_w.plot([t[0], t[-1]], [R / 1e3, R / 1e3], color=line.get_color(), lw=2,
                       label="%s: double body %.1f kN (constant)" % (label, R / 1e3))
@@ -77,12 +79,6 @@ def main():
     if a.page:
         report.write_section(a.page, "plot_fluid_levels.py", "![fluid levels](%s)\n\n%s" % (
             os.path.relpath(a.out, os.path.dirname(a.page)), table))
-
-
-def loop_time(log, ranks):
-    """LIGGGHTS's loop time of the run (the last 'Loop time' line of its log) and its ranks."""
-    found = re.findall(r"Loop time of (\S+) on", open(log, errors="replace").read()) if os.path.isfile(log) else []
-    return "%.0f (%d)" % (float(found[-1]), ranks) if found else "-"
 
 
 if __name__ == "__main__":

@@ -61,6 +61,17 @@ def run(binary, script, nprocs=1, workdir=None, expect_fail=False, timeout=600):
     return workdir, out
 
 
+def loop_time(log):
+    """(seconds, {Pair, Neigh, Comm, Outpt, Other: seconds}) of the last run in a LIGGGHTS log,
+    or None if it has no 'Loop time' line (the run did not finish)."""
+    text = open(log, errors="replace").read()
+    total = re.findall(r"Loop time of (\S+) on", text)
+    if not total:
+        return None
+    parts = {k: float(v) for k, v in re.findall(r"(Pair|Neigh|Comm|Outpt|Other)\s+time \(%\) = (\S+)", text)[-5:]}
+    return float(total[-1]), parts
+
+
 def read_dump(path):
     """Reads a text 'dump custom' file: list of (step, {column: array sorted by id})."""
     frames = []
