@@ -89,16 +89,25 @@ def node_coordinates(grid):
     return [grid["origin"][a] + grid["spacing"][a] * np.arange(grid["counts"][a]) for a in range(3)]
 
 
-def face_speed(grid):
-    """Largest |u| (earth frame) on the faces through which undisturbed ice enters the grid:
-    the front (x max) and the sides (the far side only of a half grid). The water there
-    should be at rest, else the grid is too small. Not the aft face (the wake), the bottom
-    (along the keel) or the top layer (the surface)."""
+def face_speeds(grid):
+    """Largest earth-frame |u| on each outer face of the grid: front (x max), aft (x min),
+    side (y max), near side (y min, a full grid only: a half grid's y = 0 is its mirror plane)
+    and bottom; the top layer is the surface, no face."""
     speed = np.linalg.norm(grid["values"][..., :3], axis=-1)
-    faces = [speed[:, :, -1], speed[:, -1]]
+    faces = dict(front=speed[:, :, -1], aft=speed[:, :, 0], side=speed[:, -1], bottom=speed[0])
     if not grid["mirror_y"]:
-        faces.append(speed[:, 0])
-    return max(float(np.nanmax(f)) if np.isfinite(f).any() else 0.0 for f in faces)
+        faces["near side"] = speed[:, 0]
+    return {k: float(np.nanmax(v)) if np.isfinite(v).any() else 0.0 for k, v in faces.items()}
+
+
+# the faces through which undisturbed ice enters the grid, where the water should be at rest;
+# not the aft face (the wake) or the bottom (along the keel)
+ENTRY_FACES = ("front", "side", "near side")
+
+
+def face_speed(grid):
+    """Largest |u| on the entry faces (ENTRY_FACES): above ~0 the grid is too small."""
+    return max(v for k, v in face_speeds(grid).items() if k in ENTRY_FACES)
 
 
 def check_matches(grid, path, speed, hull_stl):

@@ -201,14 +201,6 @@ def read_set(path, origin, spacing, counts):
     return out
 
 
-def face_report(values):
-    """Largest earth-frame |u| on each outer face (the mirror plane y = 0 and the top layer, the
-    rigid lid, are none); flow_grid.face_speed counts the front and the side."""
-    s = np.linalg.norm(values[..., :3], axis=-1)
-    faces = dict(front=s[:, :, -1], aft=s[:, :, 0], side=s[:, -1, :], bottom=s[0])
-    return {k: (float(np.nanmax(v)) if np.isfinite(v).any() else 0.0) for k, v in faces.items()}
-
-
 def sample_double_body(case, out_path, hull_stl, box=None, spacing=1.0, interpolation="cellPoint", quiet=False):
     """Samples the converged double body in case onto the grid over box = (x0, x1, y1, z0)
     (default_box when None) with the given node spacing [m] and writes the coupling grid file
@@ -276,9 +268,10 @@ def sample_double_body(case, out_path, hull_stl, box=None, spacing=1.0, interpol
     wall["write"] = time.time() - t0
     wall["total"] = time.time() - t_start
 
-    faces = face_report(values)
-    largest = flow_grid.face_speed(dict(values=values, mirror_y=True))
-    worst = max(("front", "side"), key=faces.get)   # the faces flow_grid.face_speed counts
+    grid = dict(values=values, mirror_y=True)
+    faces = flow_grid.face_speeds(grid)
+    largest = flow_grid.face_speed(grid)
+    worst = max((k for k in faces if k in flow_grid.ENTRY_FACES), key=faces.get)
     info = dict(case=case, time=latest, speed=V, origin=list(origin), spacing=spacing, counts=list(counts),
                 nodes=nodes, found=n_found, face_speed=largest, face_speeds=faces, wall_s=wall, out=out_path)
     if not quiet:
