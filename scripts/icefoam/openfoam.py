@@ -1,11 +1,35 @@
 """Reading and writing ASCII OpenFOAM files: dictionary headers, the internalField of
 a vol field, polyMesh lists (points, faces, owner/neighbour, boundary), the
-caseParameters dictionary and the forces function object's output."""
+caseParameters dictionary and the forces function object's output; and running an
+OpenFOAM command in a case with its output logged."""
 import glob
 import os
 import re
+import subprocess
+import time
 
 import numpy as np
+
+from . import paths
+
+
+class CommandError(RuntimeError):
+    """An OpenFOAM command that failed; the message names it, its log and the log's tail."""
+
+
+def run_logged(cmd, case, log, tail=2500):
+    """Runs cmd (bash, in the OpenFOAM environment of scripts/openfoam_env.sh) in case with its
+    output in case/log; returns the seconds it took, or raises CommandError."""
+    t0 = time.time()
+    path = os.path.join(case, log)
+    with open(path, "w") as f:
+        r = subprocess.run(["bash", "-c", f'. "{paths.OPENFOAM_ENV}" && {cmd}'], cwd=case, stdout=f,
+                           stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        with open(path, errors="replace") as f:
+            text = f.read()[-tail:]
+        raise CommandError(f"'{cmd}' failed (rc {r.returncode}), see {case}/{log}:\n{text}")
+    return time.time() - t0
 
 
 def foam_header(cls, obj, loc="system"):

@@ -32,16 +32,14 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 
-from .. import paths, stl
+from .. import openfoam, paths, stl
 from ..openfoam import foam_header
 from ..stl import MeshError
 from . import waterline
 
-ENV = paths.OPENFOAM_ENV
 NLEV = 3            # refinement levels between background (2^NLEV h) and h
 
 
@@ -213,15 +211,10 @@ def feature_dict():
 
 
 def run(cmd, case, log):
-    t0 = time.time()
-    full = f'. "{ENV}" && {cmd}'
-    with open(os.path.join(case, "log." + log), "w") as f:
-        r = subprocess.run(["bash", "-c", full], cwd=case, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        with open(os.path.join(case, "log." + log)) as f:
-            tail = f.read()[-2500:]
-        raise MeshError(f"'{cmd}' failed (rc {r.returncode}), see {case}/log.{log}:\n{tail}")
-    return time.time() - t0
+    try:
+        return openfoam.run_logged(cmd, case, "log." + log)
+    except openfoam.CommandError as e:
+        raise MeshError(str(e))
 
 
 def make_waterplane_symmetry(boundary_file):

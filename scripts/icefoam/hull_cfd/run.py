@@ -27,17 +27,14 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
-import time
 
 import numpy as np
 
-from .. import materials, paths
+from .. import materials, openfoam, paths
 from ..case import KNOT
 from .resistance import resistance
 
-ENV = paths.OPENFOAM_ENV
 RHO_WATER, GRAVITY = materials.DEFAULT["rho_water"], materials.DEFAULT["gravity"]
 
 DYN_STATIC = """FoamFile { version 2.0; format ascii; class dictionary; location "constant"; object dynamicMeshDict; }
@@ -59,14 +56,10 @@ def surge(t, V, Tr):
 
 
 def sh(cmd, case, log):
-    t0 = time.time()
-    with open(os.path.join(case, "log." + log), "w") as f:
-        r = subprocess.run(["bash", "-c", f'. "{ENV}" && {cmd}'], cwd=case, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        with open(os.path.join(case, "log." + log)) as f:
-            tail = f.read()[-3000:]
-        sys.exit(f"run_hull: '{cmd}' failed (rc {r.returncode}), see {case}/log.{log}:\n{tail}")
-    return time.time() - t0
+    try:
+        return openfoam.run_logged(cmd, case, "log." + log, tail=3000)
+    except openfoam.CommandError as e:
+        sys.exit(f"run_hull: {e}")
 
 
 def moment_centre(minfo):

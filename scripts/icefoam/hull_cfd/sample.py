@@ -30,16 +30,14 @@ import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import time
 
 import numpy as np
 
-from .. import flow_grid, hull, materials, paths, report, stl
+from .. import flow_grid, hull, materials, openfoam, report, stl
 from ..openfoam import foam_header, read_case_parameters, write_times
 
-ENV = paths.OPENFOAM_ENV
 RHO_WATER = materials.DEFAULT["rho_water"]
 TOP_Z = -0.01            # m: the top node layer, just below the rigid lid z = 0 (see the module doc)
 Y_NUDGE = 1e-6           # m: nodes are looked up this far toward +y (the y = 0 layer inside the mesh)
@@ -58,10 +56,10 @@ class OpenFOAMError(SampleError):
 
 
 def _sh(cmd, case, log):
-    with open(os.path.join(case, log), "w") as f:
-        r = subprocess.run(["bash", "-c", f'. "{ENV}" && {cmd}'], cwd=case, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        raise OpenFOAMError(f"'{cmd}' failed (rc {r.returncode}), see {os.path.join(case, log)}")
+    try:
+        openfoam.run_logged(cmd, case, log)
+    except openfoam.CommandError as e:
+        raise OpenFOAMError(str(e))
 
 
 def hull_extent(hull_stl):
