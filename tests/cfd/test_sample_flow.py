@@ -37,7 +37,7 @@ import time
 
 import numpy as np
 
-from icefoam import flow_grid, hull, materials, stl, testing
+from icefoam import flow_grid, hull, materials, openfoam, stl, testing
 from icefoam.case import KNOT
 from icefoam.hull_cfd import sample
 from icefoam.openfoam import foam_header, write_times
@@ -79,12 +79,11 @@ def run(cmd, env, **kw):
     return subprocess.run(cmd, capture_output=True, text=True, env=env, **kw)
 
 
-def sh(cmd, cwd, log, env):
-    full = '. "$ICEFOAM_ROOT/scripts/openfoam_env.sh" && ' + cmd
-    with open(os.path.join(cwd, log), "w") as f:
-        r = subprocess.run(["bash", "-c", full], cwd=cwd, env=env, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        testing.fail(f"'{cmd}' failed (rc {r.returncode}), see {cwd}/{log}")
+def sh(cmd, cwd, log):
+    try:
+        openfoam.run_logged(cmd, cwd, log)
+    except openfoam.CommandError as e:
+        testing.fail(str(e))
 
 
 def read_probes(path, n):
@@ -186,7 +185,7 @@ def main():
                     "        type probes;\n        libs (sampling);\n        interpolationScheme cellPoint;\n"
                     "        fields (U grad(p));\n        probeLocations\n        (\n"
                     + "".join("            (%.12g %.12g %.12g)\n" % p for p in pts) + "        );\n    }\n}\n")
-        sh(f"postProcess -dict system/probesCheck -time {latest} -fields '(U grad(p))'", case, "log.probesCheck", env)
+        sh(f"postProcess -dict system/probesCheck -time {latest} -fields '(U grad(p))'", case, "log.probesCheck")
         pdir = os.path.join(case, "postProcessing", "probesCheck", latest)
         Up, gp = read_probes(os.path.join(pdir, "U"), len(pts)), read_probes(os.path.join(pdir, "grad(p)"), len(pts))
         Ug = np.array([u[p] for p in picks]) - [V, 0, 0]
