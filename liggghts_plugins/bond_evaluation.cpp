@@ -242,7 +242,8 @@ template <class T, bool DAMPED, bool SPREAD>
 ALWAYS_INLINE std::size_t FixBondParallel::evaluate_run(const BondRef *e, std::size_t n, double dt, int &mode)
 {
   const Context c = {atom->x[0], atom->v[0], atom->omega[0], atom->radius, atom->rmass, atom->f[0], atom->torque[0],
-                     atom->nlocal, {radius_factor, shear_per_normal, tensile_strength, shear_strength, damping, dt}};
+                     atom->nlocal, {radius_factor, shear_per_normal, tensile_strength, shear_strength, damping,
+                      rupture_moments ? 1.0 : 0.0, dt}};
   const std::size_t L = Lanes<T>::L, AHEAD = PREFETCH_DISTANCE;
   std::size_t p = 0;
   for (; p + L <= n; p += L) {

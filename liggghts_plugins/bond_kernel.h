@@ -52,6 +52,7 @@ struct Params {
   double tensile_strength;  // sigma_t
   double shear_strength;    // tau_s
   double damping;           // fraction of critical damping of each bond mode (DAMPED only)
+  double moment_rupture;    // 1: the moments count toward rupture (Potyondy & Cundall), 0: the forces only
   double dt;                // the history advances by dt (0: loads at the current state)
 };
 
@@ -192,13 +193,13 @@ template <class T, bool DAMPED, class In, class Out> ALWAYS_INLINE void bond_ker
   V3<T> f_b = Fs - Fn * n;
   out.forces(Fn, Fs);
 
-  // Rupture, sigma = F_n/A + |M_b| R/I > w sigma_t or tau = |F_s|/A + |M_t| R/J > w tau_s,
-  // multiplied through by A R (I = A R^2/4, J = A R^2/2) to need no root or division:
-  // 4 |M_b| > (w sigma_t A - F_n) R  or  |F_s| R > w tau_s A R - 2 |M_t|.
+  // Rupture, sigma = F_n/A + m |M_b| R/I > w sigma_t or tau = |F_s|/A + m |M_t| R/J > w tau_s
+  // (m = p.moment_rupture, 1 or 0), multiplied through by A R (I = A R^2/4, J = A R^2/2) to
+  // need no root or division: 4 m |M_b| > (w sigma_t A - F_n) R  or  |F_s| R > w tau_s A R - 2 m |M_t|.
   const T strength = in.strength();
   const T tension_margin = (p.tensile_strength * strength * s.A - Fn) * s.R;
-  const T shear_margin = p.shear_strength * strength * s.A * s.R - 2.0 * vabs(Mt);
-  out.rupture(mor(mor(tension_margin < 0.0, 16.0 * Mb2 > tension_margin * tension_margin),
+  const T shear_margin = p.shear_strength * strength * s.A * s.R - (2.0 * p.moment_rupture) * vabs(Mt);
+  out.rupture(mor(mor(tension_margin < 0.0, (16.0 * p.moment_rupture) * Mb2 > tension_margin * tension_margin),
                   mor(shear_margin < 0.0, Fs2 * s.R * s.R > shear_margin * shear_margin)),
               is_finite(Fn + Fs2 + Mb2 + Mt));
 
@@ -218,8 +219,8 @@ enum RuptureMode { TENSION = 1, SHEAR = 2 };
 // sigma is the larger fraction of its strength (ties included), else in shear.
 inline RuptureMode rupture_mode(const History<double> &h, const Section<double> &s, const Params &p)
 {
-  const double sigma = h.Fn / s.A + std::sqrt(dot(h.Mb, h.Mb)) * s.R / s.I;
-  const double tau = std::sqrt(dot(h.Fs, h.Fs)) / s.A + std::fabs(h.Mt) * s.R / s.J;
+  const double sigma = h.Fn / s.A + p.moment_rupture * std::sqrt(dot(h.Mb, h.Mb)) * s.R / s.I;
+  const double tau = std::sqrt(dot(h.Fs, h.Fs)) / s.A + p.moment_rupture * std::fabs(h.Mt) * s.R / s.J;
   return sigma / p.tensile_strength >= tau / p.shear_strength ? TENSION : SHEAR;
 }
 

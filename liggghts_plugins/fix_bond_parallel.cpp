@@ -50,7 +50,7 @@ const bigint RECORD_FLUSH_EVERY = 1000;
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   youngs_modulus(-1.0), stiffness_ratio(-1.0), radius_factor(1.0),
-  tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), weibull_modulus(0.0), strength_seed(1),
+  tensile_strength(-1.0), shear_strength(-1.0), damping(0.0), rupture_moments(true), weibull_modulus(0.0), strength_seed(1),
   gap_tolerance(0.0),
   dt_safety(0.5), max_speed(-1.0), speed_bound(0.0), dt_limit(0.0), creation_overlap(-1.0), create_step(-1), max_bonds(16), record(NULL), bonds_created(false),
   max_rest_length(0.0), nbond(NULL), partner(NULL), rest(NULL), state(NULL), state_nmax(0),
@@ -79,6 +79,11 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else if (!strcmp(key, "tensile_strength")) tensile_strength = force->numeric(FLERR, val);
     else if (!strcmp(key, "shear_strength")) shear_strength = force->numeric(FLERR, val);
     else if (!strcmp(key, "damping")) damping = force->numeric(FLERR, val);
+    else if (!strcmp(key, "rupture_moments")) {
+      if (strcmp(val, "yes") && strcmp(val, "no"))
+        error->all(FLERR, (std::string("Fix bond/parallel: rupture_moments must be yes or no, not '") + val + "'").c_str());
+      rupture_moments = !strcmp(val, "yes");
+    }
     else if (!strcmp(key, "weibull_modulus")) weibull_modulus = force->numeric(FLERR, val);
     else if (!strcmp(key, "seed")) strength_seed = force->inumeric(FLERR, val);
     else if (!strcmp(key, "gap")) gap_tolerance = force->numeric(FLERR, val);
@@ -90,7 +95,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else {
       std::string msg = std::string("Fix bond/parallel: unknown keyword '") + key +
         "'; valid: youngs_modulus stiffness_ratio radius_factor tensile_strength shear_strength "
-        "damping weibull_modulus seed gap dt_safety max_speed create_at max_bonds broken_bonds";
+        "damping rupture_moments weibull_modulus seed gap dt_safety max_speed create_at max_bonds broken_bonds";
       error->all(FLERR, msg.c_str());
     }
   }

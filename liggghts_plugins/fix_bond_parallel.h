@@ -76,6 +76,7 @@ class FixBondParallel : public Fix {
   double tensile_strength;   // sigma_t
   double shear_strength;     // tau_s
   double damping;            // fraction of critical damping of each bond mode
+  bool rupture_moments;      // keyword rupture_moments: the moments count toward rupture
   double weibull_modulus;    // m of the bonds' strength factors (0: all bonds at the fix's strengths)
   int strength_seed;         // seed of the strength factors (a function of the seed and the two tags)
   double gap_tolerance;      // bond when |x_b - x_a| <= r_a + r_b + gap

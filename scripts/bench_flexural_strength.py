@@ -3,9 +3,10 @@
 
 For each packing (random, hcp) and layer count N, a bar is cut from level ice
 with scripts/make_level_ice.py (default 12 m long, 2 m wide, N layers of 0.75 m
-spheres, free side faces), bonded with fix bond/parallel (the paper's bond:
-E = 1 GPa, k_n/k_s = 2.5, sigma_t = tau_s = 3 MPa, gap 0.0075 m) and broken in
-three-point bending, no gravity, no water:
+spheres, free side faces), bonded with fix bond/parallel (by default the paper's
+bond: E = 1 GPa, k_n/k_s = 2.5, sigma_t = tau_s = 3 MPa, radius min(r), moments in
+the rupture criterion, gap 0.01 d; the --diameter and --bond-* options change them)
+and broken in three-point bending, no gravity, no water:
 
   supports  two frictionless rigid rollers under the bar (wall/gran primitive
             ycylinder, radius 0.2 m, axis along y) at x = inset and L - inset
@@ -13,7 +14,7 @@ three-point bending, no gravity, no water:
             which a roller touches the most bottom spheres, i.e. midway between
             the staggered rows), placed so the lowest sphere just touches; they
             push only and carry no moment: a simply supported span S.
-  load      the top spheres within 0.4 m of x = L/2 are moved rigidly down at a
+  load      the top spheres within 0.53 d of x = L/2 (0.4 m) are moved rigidly down at a
             constant slow speed (fix move linear, default 0.01 m/s); the load F
             is the z force the rest of the bar exerts on them, fcm(middle,z),
             printed as its mean over each print interval.
@@ -63,13 +64,13 @@ from icefoam import liggghts as lr
 
 ROOT = paths.ROOT
 
-D = 0.75
+D = 0.75    # sphere diameter (m); --diameter sets it
 RHO = materials.DEFAULT["rho_ice"]
 E_BOND = 1e9
 SIGMA_BOND = 3e6
 R_ROLLER = 0.2
-BONDS = ("fix bonds all bond/parallel youngs_modulus {E:g} stiffness_ratio 2.5 tensile_strength {s:g} "
-         "shear_strength {s:g} gap 0.0075")
+BONDS = ("fix bonds all bond/parallel youngs_modulus {E:g} stiffness_ratio {ratio:g} tensile_strength {s:g} "
+         "shear_strength {s:g} gap {gap:g} radius_factor {radius:g} rupture_moments {moments}")
 
 INPUT = """units si
 atom_style granular
@@ -159,9 +160,10 @@ def build_sheet(args, packing, layers, geom, workdir, seed):
     return info, ice_sheet.read_data(os.path.join(workdir, "sheet.data"))
 
 
-def roller(x, r, xs, tol=0.02 * D):
+def roller(x, r, xs, tol=None):
     """Axis height of a roller at x = xs that just touches the lowest sphere, and the
-    spheres within tol of touching it (the support spheres)."""
+    spheres within tol (default 0.02 d) of touching it (the support spheres)."""
+    tol = 0.02 * D if tol is None else tol
     reach = r + R_ROLLER
     near = np.abs(x[:, 0] - xs) < reach
     zc = np.min(x[near, 2] - np.sqrt(reach**2 - (x[near, 0] - xs)**2))
@@ -211,9 +213,9 @@ def run_case(args, packing, layers, geom, seed):
     support_fixes = "\n".join(
         "fix roll%s all wall/gran model hertz tangential history primitive type 2 ycylinder %g %.12g %.12g"
         % (side, R_ROLLER, zc, xc) for side, zc, xc in (("L", zl, xl), ("R", zr, xr)))
-    middle = np.nonzero((np.abs(x[:, 0] - 0.5 * L) <= 0.4 + 1e-9) & (x[:, 2] + r >= top - 0.1 * D))[0]
+    middle = np.nonzero((np.abs(x[:, 0] - 0.5 * L) <= 0.4 / 0.75 * D + 1e-9) & (x[:, 2] + r >= top - 0.1 * D))[0]
     if len(middle) == 0:
-        sys.exit("%s %d: no top sphere within 0.4 m of mid-span" % (packing, layers))
+        sys.exit("%s %d: no top sphere within 0.53 d of mid-span" % (packing, layers))
     # beam data file with two atom types (type 2 for the rollers)
     box = (x[:, 0].min() - D, x[:, 0].max() + D, ybox[0], ybox[1], min(zl, zr) - R_ROLLER - D, top + D)
     ice_sheet.write_data(os.path.join(workdir, "beam.data"), x, D, RHO, box, "flexural beam", data["type"])
@@ -224,7 +226,8 @@ def run_case(args, packing, layers, geom, seed):
     steps_total = int(round(args.max_deflection / args.speed / args.dt))
     chunk = args.every * 5
     script = INPUT.format(
-        ybc=ybc, dt=args.dt, bonds=BONDS.format(E=E_BOND, s=args.bond_strength),
+        ybc=ybc, dt=args.dt, bonds=BONDS.format(E=args.bond_modulus, s=args.bond_strength, ratio=args.bond_stiffness_ratio,
+                                          gap=args.bond_gap * D, radius=args.bond_radius_factor, moments=args.bond_rupture_moments),
         damping=" damping %g" % args.bond_damping if args.bond_damping > 0 else "",
         middle=" ".join(str(ids[k]) for k in middle), supl=" ".join(str(ids[k]) for k in supl),
         supr=" ".join(str(ids[k]) for k in supr), support_fixes=support_fixes,
@@ -244,7 +247,9 @@ def run_case(args, packing, layers, geom, seed):
         particles=len(x), thickness=h, width=b, span=S, roller_x=(xl, xr), loaded=len(middle),
         support_spheres=(len(supl), len(supr)),
         coordination=info["mean_coordination"], unbonded=info["unbonded"], speed=args.speed,
-        bond_strength=args.bond_strength, bond_damping=args.bond_damping,
+        bond_strength=args.bond_strength, bond_damping=args.bond_damping, diameter=D, bond_modulus=args.bond_modulus,
+        bond_stiffness_ratio=args.bond_stiffness_ratio, bond_radius_factor=args.bond_radius_factor,
+        bond_rupture_moments=args.bond_rupture_moments,
         bonds_per_particle=res["bonds"] / len(x),
         crack_x=(float(xlost.min()), float(xlost.max())) if len(xlost) else None,
         run_seconds=seconds, pack_seconds=info["pack_seconds"], workdir=wd)
@@ -332,6 +337,7 @@ def summary(results):
 
 
 def main():
+    global D
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "liggghts-ice"))
     ap.add_argument("--layers", type=int, nargs="+", default=[1, 2, 3])
@@ -348,6 +354,14 @@ def main():
     ap.add_argument("--inset", type=float, default=None,
                     help="roller distance from the bar ends (m); default: 0.75 random, hcp: searched within "
                     "0.375 m of 0.75 for the most spheres touching")
+    ap.add_argument("--diameter", type=float, default=D, help="sphere diameter (m), default 0.75 (the paper's)")
+    ap.add_argument("--bond-modulus", type=float, default=E_BOND, help="bond Young's modulus (Pa), default 1e9")
+    ap.add_argument("--bond-stiffness-ratio", type=float, default=2.5, help="bond k_n/k_s, default 2.5")
+    ap.add_argument("--bond-radius-factor", type=float, default=1.0, help="bond radius / min(r), default 1")
+    ap.add_argument("--bond-gap", type=float, default=materials.DEFAULT["bond_gap"],
+                    help="bonding gap as a fraction of d (default: materials.in's, 0.01)")
+    ap.add_argument("--bond-rupture-moments", choices=["yes", "no"], default="yes",
+                    help="whether the moments count toward rupture (default yes)")
     ap.add_argument("--bond-strength", type=float, default=SIGMA_BOND,
                     help="tensile = shear bond strength (Pa), default 3e6 (the paper's)")
     ap.add_argument("--bond-damping", type=float, default=0.1,
@@ -364,6 +378,7 @@ def main():
     ap.add_argument("--out", help="markdown page for the tables (e.g. docs/validation/flexural_strength.md): "
                     "replaces its section of the script's results (icefoam.report)")
     args = ap.parse_args()
+    D = args.diameter
     results = []
     for geom in args.geometry:
         for packing in args.packing:

@@ -35,11 +35,7 @@ def main():
     ap.add_argument("--report", default=None, help="report folder")
     ap.add_argument("--report-only", action="store_true", help="only gather the results and write the report")
     a = ap.parse_args()
-    if a.members < 1 or a.np < 1 or a.jobs < 1:
-        ap.error("--members, --np and --jobs must be >= 1")
-    if a.jobs * a.np > os.cpu_count():
-        print("run_matrix: warning: %d jobs x %d ranks exceed the %d cores: the members share them"
-              % (a.jobs, a.np, os.cpu_count()), file=sys.stderr)
+    matrix.check_ensemble_arguments(ap, a)
     out = os.path.join(a.out, a.level)     # each level's members apart
     report = a.report or (os.path.join(paths.ROOT, "docs", "regression", a.level) if a.resolution == "paper"
                           else os.path.join(out, "report"))

@@ -89,6 +89,10 @@ VARIABLES = {
     "bond_weibull": V("", "Weibull modulus of the bond strengths: 0 (all equal) or >= 1", lo=0, hi=100, group="model"),
     "bond_radius_factor": V("", "bond radius / the smaller sphere's radius (the paper's R_eq: 0.5)", lo=0, hi=1,
                             open_lo=True, group="model"),
+    "bond_stiffness_ratio": V("", "k_n/k_s of the bonds (the paper's Hertz-Mindlin K_n/K_t at Poisson 0.3: 0.81)",
+                              lo=0, hi=100, open_lo=True, group="model"),
+    "bond_rupture_moments": V("", "whether the bond moments count toward rupture (Potyondy-Cundall: yes) or only "
+                              "the forces (no)", "choice", choices=("yes", "no"), group="model"),
     "fluid_level": V("", "the water: still (flat, at rest) or frozen (the steady double-body flow around the hull, "
                      "carried with the ship; docs/reference/flow_grid.md)", "choice", choices=("still", "frozen"),
                      group="model"),
@@ -103,6 +107,8 @@ VARIABLES = {
     "ice_poisson": V("", "Poisson's ratio of the contacts", lo=0, hi=0.5, open_lo=True, group="materials"),
     "ice_restitution": V("", "coefficient of restitution", lo=0.05, hi=1, group="materials"),
     "ice_friction": V("", "static friction, ice-ice and ice-hull", lo=0, hi=2, group="materials"),
+    "ice_rolling_friction": V("", "rolling friction coefficient (LIGGGHTS epsd2), ice-ice and ice-hull; 0: none",
+                              lo=0, hi=1, group="materials"),
     "bond_gap": V("", "bonding gap as a fraction of the diameter", lo=0, hi=0.5, group="materials"),
     "flexural_modulus": V("Pa", "sea ice's elastic modulus for l_c and Lindqvist", lo=1e6, hi=1e12,
                           group="materials"),

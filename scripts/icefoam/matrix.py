@@ -43,26 +43,30 @@ def label(speed_kn, thickness):
 
 def overrides(resolution, speed_kn, thickness, member):
     """The --var pairs of one member: speed, thickness, packing seed and, at paper resolution,
-    a run long enough for the averaging window (the stem one l_c from the far edge, plus
-    0.5 s)."""
-    base = case.read_variables(os.path.join(paths.CASES, RESOLUTIONS[resolution], "DEM", "in.liggghts"))
+    a run long enough for the averaging window (run_time)."""
     pairs = [("speed_kn", "%g" % speed_kn), ("ice_thickness", "%g" % thickness), ("packing_seed", str(member + 1))]
     if resolution == "paper":
-        m = materials.DEFAULT
-        l_c = lindqvist.characteristic_length(thickness, m["flexural_modulus"], m["flexural_poisson"], m["rho_water"],
-                                              m["gravity"])
-        t_end = (float(base["start_gap"]) + float(base["sheet_length"]) - l_c) / (speed_kn * case.KNOT) + 0.5
-        pairs.append(("run_time", "%.1f" % t_end))
+        pairs.append(("run_time", run_time(RESOLUTIONS[resolution], speed_kn, thickness)))
     return pairs
+
+
+def run_time(base_case, speed_kn, thickness):
+    """A run of cases/<base_case> long enough for the averaging window at this speed and
+    thickness: until the stem is one l_c from the far edge, plus 0.5 s (as text)."""
+    base = case.read_variables(os.path.join(paths.CASES, base_case, "DEM", "in.liggghts"))
+    m = materials.DEFAULT
+    l_c = lindqvist.characteristic_length(thickness, m["flexural_modulus"], m["flexural_poisson"], m["rho_water"],
+                                          m["gravity"])
+    return "%.1f" % ((float(base["start_gap"]) + float(base["sheet_length"]) - l_c) / (speed_kn * case.KNOT) + 0.5)
 
 
 def member_dir(out, speed_kn, thickness, member):
     return os.path.join(out, label(speed_kn, thickness), "m%d" % member)
 
 
-def command(out, level, resolution, speed_kn, thickness, member, np_):
-    """The run_ship_case.py command of a member: fresh, resumed or none (already complete)."""
-    folder = member_dir(out, speed_kn, thickness, member)
+def member_command(folder, base_case, pairs, np_):
+    """The run_ship_case.py command of an ensemble member in folder (a copy of cases/<base_case>
+    with the --var pairs): fresh, resumed or None (already complete)."""
     dem = os.path.join(folder, "DEM")
     base = [paths.PYTHON, os.path.join(paths.SCRIPTS, "run_ship_case.py"), folder, "--no-setup"]
     record = None
@@ -74,10 +78,15 @@ def command(out, level, resolution, speed_kn, thickness, member, np_):
     if record and record.get("status") in ("stopped", "running") and record.get("resumable_from_step", True):
         return base + ["--resume"]
     if not os.path.isdir(dem):
-        ship_run.copy_case(RESOLUTIONS[resolution], folder)
-    # at the frozen level each member solves its own double body (about 25 s on 2 cores at h = 2 m)
-    return base + ["--force", "--np", str(np_), "--var", "fluid_level", level] + sum(
-        (["--var", n, v] for n, v in overrides(resolution, speed_kn, thickness, member)), [])
+        ship_run.copy_case(base_case, folder)
+    return base + ["--force", "--np", str(np_)] + sum((["--var", n, v] for n, v in pairs), [])
+
+
+def command(out, level, resolution, speed_kn, thickness, member, np_):
+    """A matrix member's command (member_command); at the frozen level each member solves its
+    own double body (about 25 s on 2 cores at h = 2 m)."""
+    return member_command(member_dir(out, speed_kn, thickness, member), RESOLUTIONS[resolution],
+                          [("fluid_level", level)] + overrides(resolution, speed_kn, thickness, member), np_)
 
 
 def run(out, level, resolution, studies, members, np_, jobs):
@@ -88,8 +97,27 @@ def run(out, level, resolution, studies, members, np_, jobs):
     if resolution == "smoke" and any(h != 1.5 for _, h in entries(studies)):
         raise case.CaseError("the smoke resolution (one layer of 1.5 m spheres) makes only 1.5 m ice: "
                              "leave out the thickness study")
-    queue = [(v, h, k) for v, h in entries(studies) for k in range(members)]
-    running, failed, caught = [], [], []
+    queue = [("%s member %d" % (label(v, h), k), member_dir(out, v, h, k),
+              lambda v=v, h=h, k=k: command(out, level, resolution, v, h, k, np_))
+             for v, h in entries(studies) for k in range(members)]
+    return run_members(queue, jobs, "matrix")
+
+
+def check_ensemble_arguments(parser, a):
+    """Stops the parser's script on --members, --np or --jobs below 1; warns when the members
+    side by side need more ranks than the machine has cores."""
+    if a.members < 1 or a.np < 1 or a.jobs < 1:
+        parser.error("--members, --np and --jobs must be >= 1")
+    if a.jobs * a.np > os.cpu_count():
+        print("%s: warning: %d jobs x %d ranks exceed the %d cores: the members share them"
+              % (parser.prog, a.jobs, a.np, os.cpu_count()), file=sys.stderr)
+
+
+def run_members(queue, jobs, who):
+    """Runs the queue's members (name, folder, a function giving the command or None when the
+    member is complete), jobs at a time, each logging to folder/log.run_ship_case; returns the
+    names of those that failed. SIGTERM or Ctrl-C stops every member resumably and exits."""
+    queue, running, failed, caught = list(queue), [], [], []
 
     def stop(signum, frame):    # each member's runner stops its ranks and records a resumable stop
         caught.append(signum)
@@ -98,38 +126,83 @@ def run(out, level, resolution, studies, members, np_, jobs):
             p.send_signal(signal.SIGTERM)
     previous = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGINT)}
     try:
-        failed = _run_queue(out, level, resolution, np_, jobs, queue, running)
+        while queue or running:
+            while queue and len(running) < jobs:
+                name, folder, make_command = queue.pop(0)
+                cmd = make_command()
+                if cmd is None:
+                    print("%s: %s complete" % (who, name), flush=True)
+                    continue
+                log = open(os.path.join(folder, "log.run_ship_case"), "a")
+                print("%s: %s: %s" % (who, name, " ".join(cmd[3:])), flush=True)
+                running.append((name, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT), log))
+            time.sleep(1.0)
+            for item in list(running):
+                name, p, log = item
+                if p.poll() is not None:
+                    log.close()
+                    running.remove(item)
+                    print("%s: %s finished (exit %d)" % (who, name, p.returncode), flush=True)
+                    if p.returncode != 0:
+                        failed.append(name)
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
     if caught:
-        print("matrix: stopped by signal %d; run the same command again to resume" % caught[0], flush=True)
+        print("%s: stopped by signal %d; run the same command again to resume" % (who, caught[0]), flush=True)
         sys.exit(128 + caught[0])
     return failed
 
 
-def _run_queue(out, level, resolution, np_, jobs, queue, running):
-    failed = []
-    while queue or running:
-        while queue and len(running) < jobs:
-            v, h, k = queue.pop(0)
-            cmd = command(out, level, resolution, v, h, k, np_)
-            if cmd is None:
-                print("matrix: %s member %d complete" % (label(v, h), k), flush=True)
-                continue
-            log = open(os.path.join(member_dir(out, v, h, k), "log.run_ship_case"), "a")
-            print("matrix: %s member %d: %s" % (label(v, h), k, " ".join(cmd[3:])), flush=True)
-            running.append(((v, h, k), subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT), log))
-        time.sleep(1.0)
-        for item in list(running):
-            (v, h, k), p, log = item
-            if p.poll() is not None:
-                log.close()
-                running.remove(item)
-                print("matrix: %s member %d finished (exit %d)" % (label(v, h), k, p.returncode), flush=True)
-                if p.returncode != 0:
-                    failed.append((v, h, k))
-    return failed
+def read_member(folder):
+    """A complete member's results (its summary.json and run.json), or None."""
+    dem = os.path.join(folder, "DEM")
+    try:
+        with open(os.path.join(dem, "post", "summary.json")) as f:
+            s = json.load(f)
+        with open(os.path.join(dem, "post", "run.json")) as f:
+            r = json.load(f)
+    except OSError:
+        return None
+    if r.get("status") != "complete":
+        return None
+    wall = time.mktime(time.strptime(r["completed"][:19], "%Y-%m-%dT%H:%M:%S")) - \
+        time.mktime(time.strptime(r["started"][:19], "%Y-%m-%dT%H:%M:%S"))
+    cfd = os.path.join(folder, "CFD", "runInfo.json")
+    water = json.load(open(cfd))["R"] if os.path.isfile(cfd) else None   # the double body (frozen)
+    dumps = s.get("crack_sequence", {}).get("dumps", [])
+    return {"mean_ice_resistance_N": s["mean_ice_resistance_N"], "water_resistance_N": water,
+            "max_ice_resistance_N": s["max_ice_resistance_N"],
+            "mean_standard_error_N": s.get("mean_standard_error_N"), "bonds_broken": s["bonds_broken"],
+            "largest_piece": max((d["largest_piece"] for d in dumps), default=None),
+            "damage_ahead_of_stem_m": max((d["damage_ahead_of_stem_m"] for d in dumps), default=None),
+            "damage_half_width_m": s.get("damage_half_width_m"), "particles": s.get("particles"),
+            "window": "half_window_means_N" in s, "basis": s["basis"], "thickness_m": s["thickness_m"],
+            "lindqvist_N": s["lindqvist_N"], "wall_s": wall, "cores": r["ranks"], "commit": r["commit"]}
+
+
+def ensemble(found):
+    """Ensemble statistics of the members' results: means of each quantity, the standard
+    error of the mean and maximum ice resistance (from the spread of the members; one member:
+    its own window's standard error and none for the maximum)."""
+    n = len(found)
+    means = np.array([m["mean_ice_resistance_N"] for m in found])
+    maxima = np.array([m["max_ice_resistance_N"] for m in found])
+
+    def average(key):
+        values = [m[key] for m in found if m.get(key) is not None]
+        return float(np.mean(values)) if values else None
+    return {"n": n, "mean_ice_resistance_N": float(means.mean()),
+            "mean_standard_error_N": float(means.std(ddof=1) / math.sqrt(n)) if n > 1 else
+            found[0]["mean_standard_error_N"],
+            "max_ice_resistance_N": float(maxima.mean()),
+            "max_standard_error_N": float(maxima.std(ddof=1) / math.sqrt(n)) if n > 1 else None,
+            "bonds_broken": average("bonds_broken"), "largest_piece": average("largest_piece"),
+            "damage_ahead_of_stem_m": average("damage_ahead_of_stem_m"),
+            "damage_half_width_m": average("damage_half_width_m"),
+            "water_resistance_N": found[0]["water_resistance_N"], "lindqvist_N": found[0]["lindqvist_N"],
+            "wall_s": average("wall_s"), "cores": found[0]["cores"], "commit": found[0]["commit"],
+            "all_windows": all(m["window"] for m in found)}
 
 
 def gather(out, studies, members):
@@ -138,42 +211,13 @@ def gather(out, studies, members):
     for v, h in entries(studies):
         found = []
         for k in range(members):
-            dem = os.path.join(member_dir(out, v, h, k), "DEM")
-            try:
-                with open(os.path.join(dem, "post", "summary.json")) as f:
-                    s = json.load(f)
-                with open(os.path.join(dem, "post", "run.json")) as f:
-                    r = json.load(f)
-            except OSError:
-                continue
-            if r.get("status") != "complete":
-                continue
-            wall = time.mktime(time.strptime(r["completed"][:19], "%Y-%m-%dT%H:%M:%S")) - \
-                time.mktime(time.strptime(r["started"][:19], "%Y-%m-%dT%H:%M:%S"))
-            cfd = os.path.join(member_dir(out, v, h, k), "CFD", "runInfo.json")
-            water = json.load(open(cfd))["R"] if os.path.isfile(cfd) else None   # the double body (frozen)
-            found.append({"member": k, "mean_ice_resistance_N": s["mean_ice_resistance_N"], "water_resistance_N": water,
-                          "max_ice_resistance_N": s["max_ice_resistance_N"],
-                          "mean_standard_error_N": s.get("mean_standard_error_N"), "bonds_broken": s["bonds_broken"],
-                          "window": "half_window_means_N" in s, "basis": s["basis"], "thickness_m": s["thickness_m"],
-                          "lindqvist_N": s["lindqvist_N"], "wall_s": wall, "cores": r["ranks"],
-                          "commit": r["commit"]})
-        if not found:
-            cases.append({"speed_kn": v, "thickness_m": h, "members": []})
-            continue
-        means = np.array([m["mean_ice_resistance_N"] for m in found])
-        maxima = np.array([m["max_ice_resistance_N"] for m in found])
-        n = len(found)
-        cases.append({"speed_kn": v, "thickness_m": h, "members": found, "n": n,
-                      "mean_ice_resistance_N": float(means.mean()),
-                      "mean_standard_error_N": float(means.std(ddof=1) / math.sqrt(n)) if n > 1 else
-                      found[0]["mean_standard_error_N"],
-                      "max_ice_resistance_N": float(maxima.mean()),
-                      "max_standard_error_N": float(maxima.std(ddof=1) / math.sqrt(n)) if n > 1 else None,
-                      "water_resistance_N": found[0]["water_resistance_N"],
-                      "lindqvist_N": found[0]["lindqvist_N"], "published_N": reference.published(v, h),
-                      "wall_s": float(np.mean([m["wall_s"] for m in found])), "cores": found[0]["cores"],
-                      "commit": found[0]["commit"], "all_windows": all(m["window"] for m in found)})
+            m = read_member(member_dir(out, v, h, k))
+            if m is not None:
+                found.append(dict(m, member=k))
+        entry = {"speed_kn": v, "thickness_m": h, "members": found}
+        if found:
+            entry.update(ensemble(found), published_N=reference.published(v, h))
+        cases.append(entry)
     return cases
 
 
@@ -293,4 +337,4 @@ def statements(cases, found):
 def main_summary(out, failed):
     if failed:
         print("matrix: %d member(s) failed: %s (logs: <member>/log.run_ship_case)" % (
-            len(failed), ", ".join("%s m%d" % (label(v, h), k) for v, h, k in failed)), file=sys.stderr)
+            len(failed), ", ".join(failed)), file=sys.stderr)

@@ -26,7 +26,7 @@ const double DT = 1e-5;
 const double kRound = 1e-12;   // relative tolerance of closed forms: rounding only
 const double kEdge = 1e-9;     // how far below or above a strength the rupture tests load
 
-const Params params = {1.0, 1.0 / RATIO, SIGMA_T, TAU_S, 0.0, DT};
+const Params params = {1.0, 1.0 / RATIO, SIGMA_T, TAU_S, 0.0, 1.0, DT};
 const V3<double> zero = {0, 0, 0};
 
 Sphere<double> sphere(V3<double> x, V3<double> v = zero, V3<double> omega = zero)
@@ -35,10 +35,11 @@ Sphere<double> sphere(V3<double> x, V3<double> v = zero, V3<double> omega = zero
 }
 
 // a at the origin, b on the x axis at L0 + dx, no history unless given
-Result<double> pair(double dx, V3<double> vb, V3<double> wb, History<double> h = {0, zero, 0, zero})
+Result<double> pair(double dx, V3<double> vb, V3<double> wb, History<double> h = {0, zero, 0, zero},
+                    const Params &p = params)
 {
   const Bond<double> bond = {L0, KN, 1.0, h};
-  return bond_kernel<double, false>(Inputs<double>{sphere(zero), sphere({L0 + dx, 0, 0}, vb, wb), bond}, params);
+  return bond_kernel<double, false>(Inputs<double>{sphere(zero), sphere({L0 + dx, 0, 0}, vb, wb), bond}, p);
 }
 
 RuptureMode mode(const Result<double> &r)
@@ -159,6 +160,26 @@ TEST(BondKernel, ShearRuptureAtTheStrength)
       EXPECT_EQ(mode(twisted), SHEAR);
     }
   }
+}
+
+// rupture_moments no: a bending or twisting moment ten times the one that breaks the bond
+// leaves it whole, and the forces still break it at their strengths, moments or not
+TEST(BondKernel, ForcesOnlyRuptureIgnoresTheMoments)
+{
+  Params p = params;
+  p.moment_rupture = 0.0;
+  EXPECT_FALSE(pair(0.0, zero, zero, {0, zero, 0, {0, 0, 10 * SIGMA_T * I / R}}, p).broken);
+  EXPECT_FALSE(pair(0.0, zero, zero, {0, zero, -10 * TAU_S * J / R, zero}, p).broken);
+  for (double f : {1 - kEdge, 1 + kEdge}) {
+    const History<double> moments = {0, zero, 10 * TAU_S * J / R, {0, 10 * SIGMA_T * I / R, 0}};
+    const Result<double> stretched = pair(SIGMA_T / KN * f, zero, zero, moments, p);
+    EXPECT_EQ(stretched.broken, f > 1) << "stretched to " << f << " sigma_t";
+    const History<double> sheared = {0, {0, 0, TAU_S * A * f}, 10 * TAU_S * J / R, {0, 10 * SIGMA_T * I / R, 0}};
+    EXPECT_EQ(pair(0.0, zero, zero, sheared, p).broken, f > 1) << "sheared to " << f << " tau_s";
+  }
+  const Result<double> r = pair(1.1 * SIGMA_T / KN, zero, zero, {0, {0, 0.5 * TAU_S * A, 0}, 0, {0, 0, 10 * SIGMA_T * I / R}}, p);
+  ASSERT_TRUE(r.broken);
+  EXPECT_EQ(rupture_mode(r.h, section(1.0, r0, r0), p), TENSION);
 }
 
 // both criteria exceeded: the larger ratio to its strength names the mode
