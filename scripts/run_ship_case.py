@@ -15,7 +15,7 @@ stops every rank; --resume continues a stopped run from its last whole restart f
 
 Installs and builds what is missing first (scripts/setup).
 
-Usage: run_ship_case.py CASE_DIR [--np N] [--var NAME VALUE]... [--force | --resume | --post-only]
+Usage: run_ship_case.py CASE_DIR [--np N] [--preset NAME] [--var NAME VALUE]... [--force | --resume | --post-only]
                         [--no-setup] | --list-variables"""
 import argparse
 import os
@@ -47,6 +47,8 @@ def main():
     parser.add_argument("case", nargs="?")
     parser.add_argument("--np", type=int, default=int(os.environ.get("ICEFOAM_NP", "2")), help="MPI ranks (default 2)")
     parser.add_argument("--var", nargs=2, metavar=("NAME", "VALUE"), help="override a case variable (repeatable)")
+    parser.add_argument("--preset", help="a named set of model variables (%s); --var overrides them" % ", ".join(
+        "%s: %s" % (k, "; ".join("%s %s" % p for p in v[1])) for k, v in sorted(case.PRESETS.items())))
     parser.add_argument("--force", action="store_true", help="replace an earlier run's results")
     parser.add_argument("--resume", action="store_true", help="continue a stopped run from its last restart file")
     parser.add_argument("--post-only", action="store_true", help="only post-process an existing run")
@@ -63,7 +65,8 @@ def main():
     if not (args.post_only or args.no_setup) and subprocess.run([os.path.join(paths.SCRIPTS, "setup")]).returncode:
         sys.exit("run_ship_case: scripts/setup failed")
     try:
-        ship_run.run(args.case, args.np, overrides, args.post_only, args.force, args.resume)
+        ship_run.run(args.case, args.np, case.with_preset(args.preset, overrides), args.post_only, args.force,
+                     args.resume)
     except case.CaseError as e:
         print("run_ship_case: error: %s" % e, file=sys.stderr)
         sys.exit(2)

@@ -130,6 +130,29 @@ RUNNER_SET = {"ship_speed": "the ship speed in m/s, which the runner converts fr
               "resume_step": "the step of the restart file a resumed run starts from (run_ship_case.py --resume)"}
 
 
+# Named sets of model variables (run_ship_case.py --preset NAME; a --var of the same name wins).
+PRESETS = {
+    "paper_literal": (
+        "Ni et al. (2020) Sec. 2.2 read literally: the bond radius R_eq = r/2 of its Eqs. 15-16; the bond "
+        "stiffness its Hertz-Mindlin K (Eqs. 12-13), taken as the secant F/delta of a Hertz contact carrying the "
+        "bond's rupture force sigma A (with R_eq, E 1 GPa, nu 0.3, 3 MPa: 4.6 times below E/L0 A, a bond modulus "
+        "of 2.2e8 Pa) and its K_n/K_t = 0.81; bonds damped as its contacts, restitution 0.5 (0.24 of critical); "
+        "the moments in the rupture criterion and no rolling friction, which it does not specify",
+        [("bond_radius_factor", "0.5"), ("bond_modulus", "2.2e8"), ("bond_stiffness_ratio", "0.81"),
+         ("bond_damping", "0.24")]),
+}
+
+
+def with_preset(preset, overrides):
+    """The --var pairs of a preset (None: none) followed by the overrides, which win."""
+    if preset is None:
+        return list(overrides)
+    if preset not in PRESETS:
+        raise CaseError("--preset %s: no such preset; presets: %s" % (preset, ", ".join(sorted(PRESETS))))
+    mine = dict(overrides)
+    return [(n, v) for n, v in PRESETS[preset][1] if n not in mine] + list(overrides)
+
+
 def read_variables(path):
     """{NAME: VALUE string} of the file's 'variable NAME index VALUE' lines."""
     return {name: value for name, (value, _) in read_variables_with_lines(path).items()}

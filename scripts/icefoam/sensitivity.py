@@ -43,6 +43,8 @@ ROWS = [
     ("speed_7", "ship speed", "7 kn", [("speed_kn", "7")], "the paper's speed study"),
     ("frozen", "fluid level", "frozen (steady double body)", [("fluid_level", "frozen")],
      "the paper's one-way coupled flow, steady"),
+    ("paper_literal", "the paper read literally", "preset paper_literal", case.PRESETS["paper_literal"][1],
+     case.PRESETS["paper_literal"][0]),
     ("gap_0.03", "packing", "bond gap 0.03 d", [("bond_gap", "0.03")],
      "more bonds per particle, nearer the paper's packing grown 'until no room is left'"),
     ("width_80", "sheet width", "80 m", [("sheet_width", "80")],

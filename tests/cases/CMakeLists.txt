@@ -17,6 +17,8 @@ case_test(cases.ship_smoke.derived_settings test_derived_settings.py 600 "cases;
 case_test(cases.ship_smoke.frozen_flow test_ship_frozen.py 900 "cases;mpi;cfd" 2)
 case_test(cases.matrix.smoke_validation test_matrix.py 900 "cases;mpi" 2)
 case_test(cases.sensitivity.smoke_rows test_sensitivity.py 900 "cases;mpi" 2)
+add_test(NAME cases.presets.valid_and_overridable COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_presets.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(cases.presets.valid_and_overridable PROPERTIES TIMEOUT 60 LABELS "cases")
 add_test(NAME cases.variables.page_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_case_variables_page.py)
 set_tests_properties(cases.variables.page_current PROPERTIES TIMEOUT 30 LABELS "cases")
 
