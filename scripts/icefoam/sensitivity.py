@@ -45,6 +45,23 @@ ROWS = [
      "the paper's one-way coupled flow, steady"),
     ("paper_literal", "the paper read literally", "preset paper_literal", case.PRESETS["paper_literal"][1],
      case.PRESETS["paper_literal"][0]),
+    ("sea_ice_strength", "calibrated to sea ice", "sigma_f 0.5 MPa", [("bond_strength", "1.75e6")],
+     "bond strength for the flexural strength of sea ice, 0.5 MPa (Lindqvist's typical input; Timco and O'Brien "
+     "1994: 0.5-0.7 MPa for first-year ice), from the coarse ice's sigma_f / sigma_bond = 0.286 in three-point "
+     "bending (the base row's bending)"),
+    ("sea_ice_strength_forces", "calibrated to sea ice", "sigma_f 0.5 MPa, forces-only rupture",
+     [("bond_rupture_moments", "no"), ("bond_strength", "9.75e5")],
+     "as sea_ice_strength with the forces-only criterion: the bond strength for sigma_f = 0.5 MPa from the coarse "
+     "ice's sigma_f / sigma_bond = 0.513 with that criterion (the moments_no row's bending), so that the two rows "
+     "differ in the criterion at the same flexural strength; but the coarse ice's single layer fails in bending at "
+     "the same load whatever the bond strength under this criterion (the bending table), so the calibration holds "
+     "only for the full case's two layers"),
+    ("sea_ice", "calibrated to sea ice", "sigma_f 0.5 MPa, E_eff 5.4 GPa",
+     [("bond_strength", "1.77e6"), ("bond_modulus", "3.3e10")],
+     "bond strength and modulus for the flexural strength and elastic modulus of sea ice, 0.5 MPa and 5.4 GPa "
+     "(Lindqvist's typical inputs), from the coarse ice's bending at a bond modulus of 22 GPa: sigma_f / sigma_bond "
+     "= 0.282, E_eff / E_bond = 0.163 (the bending runs' sigma_f does not change with E_bond above 1 GPa; E_eff "
+     "does not follow it in proportion)"),
     ("gap_0.03", "packing", "bond gap 0.03 d", [("bond_gap", "0.03")],
      "more bonds per particle, nearer the paper's packing grown 'until no room is left'"),
     ("width_80", "sheet width", "80 m", [("sheet_width", "80")],
@@ -57,7 +74,8 @@ ROW_IDS = [r[0] for r in ROWS]
 # base case and of the full one (the paper's 0.75 m spheres in two layers), with the case's
 # bond modulus and strength: strips periodic in y, 16 d long and 4 d wide, three packings;
 # its option for each bond variable of a row
-BENDING_OPTIONS = {"bond_modulus": "--bond-modulus", "bond_stiffness_ratio": "--bond-stiffness-ratio",
+BENDING_OPTIONS = {"bond_modulus": "--bond-modulus", "bond_strength": "--bond-strength",
+                   "bond_stiffness_ratio": "--bond-stiffness-ratio",
                    "bond_radius_factor": "--bond-radius-factor", "bond_rupture_moments": "--bond-rupture-moments",
                    "bond_gap": "--bond-gap"}
 BENDING_SEEDS = ("1", "2", "3")
@@ -116,9 +134,13 @@ def bend(out, rows, base_case=BASE_CASE):
             if os.path.isfile(path):
                 continue
             os.makedirs(os.path.dirname(path), exist_ok=True)
+            # the benchmark's 5e-5 s is below the bond limit of 0.75 m spheres at 1 GPa; stiffer bonds
+            # need a step shorter by sqrt(E / 1 GPa)
+            modulus = float(dict(next(r for r in ROWS if r[0] == row)[3]).get("bond_modulus", base["bond_modulus"]))
             cmd = [paths.PYTHON, os.path.join(paths.SCRIPTS, "bench_flexural_strength.py"), "--packing", base["packing"],
                    "--layers", layers, "--diameter", "%g" % d, "--geometry", "strip", "--length", "%g" % (16 * d),
-                   "--strip-width", "%g" % (4 * d), "--seeds"] + list(BENDING_SEEDS) + \
+                   "--strip-width", "%g" % (4 * d), "--dt", "%.3g" % (5e-5 * min(1.0, math.sqrt(1e9 / modulus))),
+                   "--seeds"] + list(BENDING_SEEDS) + \
                 ["--bond-modulus", base["bond_modulus"], "--bond-strength", base["bond_strength"]] + \
                 bending_options(row) + ["--json", path]      # the row's options after the case's: they win
             print("sensitivity: bending for %s, %s ice: %s" % (row, ice, " ".join(cmd[2:])), flush=True)
