@@ -207,7 +207,7 @@ def plot(path, table, base_case):
     ax.set_yticklabels(["%s: %s (n=%d)" % (r["factor"], r["setting"][:24], r["n"]) for r in done], fontsize=7)
     ax.set_xlabel("ice resistance (MN)")
     ax.set_title("%s, one factor at a time" % base_case, fontsize=9)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="center right")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -224,10 +224,11 @@ def table_lines(table):
             lines.append("| %s | %s | %s | 0 | not run | | | | | | | | | | |" % (r["row"], r["factor"], r["setting"]))
             continue
         delta = "-" if base is None or r is base else "%+.3f +- %.3f" % tuple(v / 1e6 for v in difference(r, base))
-        lines.append("| %s | %s | %s | %d | %.3f | %.3f | %s | %.2f | %.2f | %.0f | %.0f | %.1f | %.1f | %.0f | %d |" % (
+        max_error = "-" if r["max_standard_error_N"] is None else "%.2f" % (r["max_standard_error_N"] / 1e6)
+        lines.append("| %s | %s | %s | %d | %.3f | %.3f | %s | %.2f | %s | %.0f | %.0f | %.1f | %.1f | %.0f | %d |" % (
             r["row"], r["factor"], r["setting"], r["n"], r["mean_ice_resistance_N"] / 1e6,
             (r["mean_standard_error_N"] or 0) / 1e6, delta, r["max_ice_resistance_N"] / 1e6,
-            (r["max_standard_error_N"] or 0) / 1e6, r["bonds_broken"], r["largest_piece"],
+            max_error, r["bonds_broken"], r["largest_piece"],
             r["damage_ahead_of_stem_m"], r["damage_half_width_m"], r["wall_s"], r["cores"]))
     return lines
 
