@@ -81,10 +81,15 @@ BENDING_OPTIONS = {"bond_modulus": "--bond-modulus", "bond_strength": "--bond-st
 BENDING_SEEDS = ("1", "2", "3")
 
 
+def row_vars(row):
+    """{NAME: VALUE} of the row's --var settings."""
+    return dict(next(r for r in ROWS if r[0] == row)[3])
+
+
 def pairs(row, member, base_case=BASE_CASE):
     """The --var pairs of a member of a row: the row's, the packing seed and, at another speed,
     a run long enough for the averaging window (matrix.run_time)."""
-    changed = dict(next(r for r in ROWS if r[0] == row)[3])
+    changed = row_vars(row)
     speed = float(changed.get("speed_kn", SPEED_KN))
     out = list(changed.items()) + [("packing_seed", str(member + 1))]
     if speed != SPEED_KN:
@@ -110,7 +115,7 @@ def run(out, rows, members, np_, jobs, base_case=BASE_CASE):
 
 def bending_options(row):
     """The benchmark options of the row's bond variables (empty: the base's bonds)."""
-    changed = dict(next(r for r in ROWS if r[0] == row)[3])
+    changed = row_vars(row)
     return sum(([BENDING_OPTIONS[n], v] for n, v in sorted(changed.items()) if n in BENDING_OPTIONS), [])
 
 
@@ -136,7 +141,7 @@ def bend(out, rows, base_case=BASE_CASE):
             os.makedirs(os.path.dirname(path), exist_ok=True)
             # the benchmark's 5e-5 s is below the bond limit of 0.75 m spheres at 1 GPa; stiffer bonds
             # need a step shorter by sqrt(E / 1 GPa)
-            modulus = float(dict(next(r for r in ROWS if r[0] == row)[3]).get("bond_modulus", base["bond_modulus"]))
+            modulus = float(row_vars(row).get("bond_modulus", base["bond_modulus"]))
             cmd = [paths.PYTHON, os.path.join(paths.SCRIPTS, "bench_flexural_strength.py"), "--packing", base["packing"],
                    "--layers", layers, "--diameter", "%g" % d, "--geometry", "strip", "--length", "%g" % (16 * d),
                    "--strip-width", "%g" % (4 * d), "--dt", "%.3g" % (5e-5 * min(1.0, math.sqrt(1e9 / modulus))),
