@@ -69,10 +69,11 @@ void FixBondParallel::apply_bonds(double dt)
 // Appends to out, in the order of the sequential loop (local atoms i, their slots k),
 // the bonds this rank evaluates, starting at slot k of atom i, until out holds max;
 // leaves (i, k) at the next slot to visit. A bond whose atoms are both local is taken
-// from its lower-tag atom only.
+// from its lower-tag atom only; one between two sleepers (keyword sleeping), whose atoms
+// do not move, not at all.
 void FixBondParallel::collect_bonds(int &i, int &k, std::vector<BondRef> &out, std::size_t max)
 {
-  int *tag = atom->tag;
+  int *tag = atom->tag, *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
 
@@ -94,6 +95,7 @@ void FixBondParallel::collect_bonds(int &i, int &k, std::vector<BondRef> &out, s
       if (periodic) j = domain->closest_image(i, j);
       const bool both_local = j < nlocal;
       if (both_local && tag_j < tag[i]) continue;  // evaluated from the lower tag
+      if ((mask[i] & sleeping_bit) && (mask[j] & sleeping_bit)) continue;  // both held still: no change
 
       BondRef e;
       const bool i_is_a = tag[i] < tag_j;

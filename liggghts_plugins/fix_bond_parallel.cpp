@@ -31,6 +31,7 @@
 #include "error.h"
 #include "fatal_error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "update.h"
 
@@ -54,7 +55,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
   gap_tolerance(0.0),
   dt_safety(0.5), max_speed(-1.0), speed_bound(0.0), dt_limit(0.0), creation_overlap(-1.0), create_step(-1), max_bonds(16), record(NULL), bonds_created(false),
   max_rest_length(0.0), nbond(NULL), partner(NULL), rest(NULL), state(NULL), state_nmax(0),
-  broken_tension(0.0), broken_shear(0.0), bonds_now_valid(false)
+  broken_tension(0.0), broken_shear(0.0), sleeping_bit(0), bonds_now_valid(false)
 {
 #if defined(__x86_64__) && !defined(FIX_BOND_PARALLEL_NO_AVX2)
   use_avx2 = __builtin_cpu_supports("avx2");
@@ -92,10 +93,16 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg) :
     else if (!strcmp(key, "create_at")) create_step = force->inumeric(FLERR, val);
     else if (!strcmp(key, "max_bonds")) max_bonds = force->inumeric(FLERR, val);
     else if (!strcmp(key, "broken_bonds")) record_path = val;
+    else if (!strcmp(key, "sleeping")) {
+      const int g = group->find(val);
+      if (g < 0)
+        error->all(FLERR, (std::string("Fix bond/parallel: sleeping group '") + val + "' does not exist").c_str());
+      sleeping_bit = group->bitmask[g];
+    }
     else {
       std::string msg = std::string("Fix bond/parallel: unknown keyword '") + key +
         "'; valid: youngs_modulus stiffness_ratio radius_factor tensile_strength shear_strength "
-        "damping rupture_moments weibull_modulus seed gap dt_safety max_speed create_at max_bonds broken_bonds";
+        "damping rupture_moments weibull_modulus seed gap dt_safety max_speed create_at max_bonds broken_bonds sleeping";
       error->all(FLERR, msg.c_str());
     }
   }

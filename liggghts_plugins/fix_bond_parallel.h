@@ -119,6 +119,7 @@ class FixBondParallel : public Fix {
   };
   std::vector<BondRef> bonds_now;  // valid until atoms are re-indexed or a bond breaks
   std::vector<BondRef> chunk;      // the rest of a step in which a bond broke
+  int sleeping_bit;                // keyword sleeping: bonds between two of its atoms are skipped
   bool bonds_now_valid;
   bool use_avx2;                   // run the kernel four bonds at a time (the CPU has AVX2)
   std::string fault;               // first fault this rank met in the step (stops the run in check_health)

@@ -48,6 +48,8 @@ def main():
             cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.liggghts", "-log",
                    "log.np%d" % np_, "-var", "common", paths.COMMON_DEM, "-var", "ship_speed",
                    repr(record["ship_speed_m_s"]), "-var", "resume_step", str(start)]
+            for name, value in ship_run.sheet_and_hull_variables(dem, record).items():
+                cmd += ["-var", name, repr(value)]
             for name, value in run_params.items():
                 if name != "common":
                     cmd += ["-var", name, value]

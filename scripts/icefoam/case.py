@@ -93,6 +93,18 @@ VARIABLES = {
                               lo=0, hi=100, open_lo=True, group="model"),
     "bond_rupture_moments": V("", "whether the bond moments count toward rupture (Potyondy-Cundall: yes) or only "
                               "the forces (no)", "choice", choices=("yes", "no"), group="model"),
+    "absorber_width": V("m", "width of the absorbing bands along the sides and the far end, where the ice is damped "
+                        "towards the edge so that waves leave the sheet as they would an endless one; 0: none",
+                        lo=0, hi=1000, group="model"),
+    "active_zone": V("", "yes: ice at rest outside the zone around the hull sleeps and costs nothing "
+                     "(fix active/zone; docs/reference/ship_in_ice.md, Active zone); no: all ice is integrated", "choice",
+                     choices=("yes", "no"), group="model"),
+    "zone_reach": V("", "active zone: how far the zone reaches beyond the hull's waterline box, in characteristic "
+                    "lengths l_c", lo=0, hi=100, group="model"),
+    "wake_load": V("", "active zone: a sleeper wakes when its awake neighbours load it above this fraction of a "
+                   "bond's rupture force", lo=0, hi=1, open_lo=True, group="model"),
+    "sleep_speed": V("", "active zone: ice outside the zone slower than this fraction of the ship speed falls "
+                     "asleep", lo=0, hi=1, open_lo=True, group="model"),
     "fluid_level": V("", "the water: still (flat, at rest) or frozen (the steady double-body flow around the hull, "
                      "carried with the ship; docs/reference/flow_grid.md)", "choice", choices=("still", "frozen"),
                      group="model"),
@@ -127,7 +139,10 @@ VARIABLES = {
 }
 # what the runner sets itself: never from a case or --var
 RUNNER_SET = {"ship_speed": "the ship speed in m/s, which the runner converts from speed_kn",
-              "resume_step": "the step of the restart file a resumed run starts from (run_ship_case.py --resume)"}
+              "resume_step": "the step of the restart file a resumed run starts from (run_ship_case.py --resume)",
+              "hull_waterline_length": "the hull's waterline length (m), measured on its STL (DEM/hull.json)",
+              "hull_waterline_breadth": "the hull's waterline breadth (m), measured on its STL (DEM/hull.json)",
+              "flexural_length": "the sheet's characteristic length l_c (m) with flexural_modulus (Lindqvist)"}
 
 
 # Named sets of model variables (run_ship_case.py --preset NAME; a --var of the same name wins).

@@ -67,6 +67,11 @@ ROWS = [
     ("width_80", "sheet width", "80 m", [("sheet_width", "80")],
      "whether a narrower sheet changes the answer (the damage reaches about 28 m from the track)"),
     ("width_160", "sheet width", "160 m", [("sheet_width", "160")], "whether a wider sheet changes the answer"),
+    ("absorber_15", "sheet edges", "absorbing bands 15 m", [("absorber_width", "15")],
+     "an endless sheet carries the impact's flexural waves away, the tethered edges reflect them (the whole sheet "
+     "heaves at 0.2-0.35 m/s): sponge bands over 0.75 l_c of the sides and the far end"),
+    ("absorber_15_zone", "active zone", "on, absorbing bands 15 m", [("absorber_width", "15"), ("active_zone", "yes")],
+     "ice at rest outside l_c of the hull sleeps (issue 16): must give the answer of absorber_15"),
 ]
 ROW_IDS = [r[0] for r in ROWS]
 

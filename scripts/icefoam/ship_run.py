@@ -35,7 +35,7 @@ def _model_defaults():
     """{name: (default, where)} of the shared model's optional variables: the 'variable NAME
     index VALUE' lines of its files, and the runner's own (flow_cell_size)."""
     found = {}
-    for name in ("in.bonds", "in.ship_in_ice"):
+    for name in ("in.bonds", "in.ship_in_ice", "active_zone_yes.in"):
         for var, value in case.read_variables(os.path.join(paths.COMMON_DEM, name)).items():
             if var in case.VARIABLES and case.VARIABLES[var].group == "model":
                 found[var] = (value, "cases/common/DEM/" + name)
@@ -319,6 +319,7 @@ hard_particles yes
 include %s
 include %s/in.ice_contact
 timestep 1e-12
+group asleep subtract all all
 include %s/in.bonds
 run 0
 """ % (os.path.join(dem, "ice.data"), paths.MATERIALS, paths.COMMON_DEM, paths.COMMON_DEM)
@@ -419,16 +420,24 @@ def clear_output(dem, force):
         os.remove(path)
 
 
+def thermo_step(line):
+    """The step of a thermo line of in.ship_in_ice's thermo_style (ten or more numbers, the
+    first the step), or None."""
+    w = line.split()
+    try:
+        [float(x) for x in w]
+    except ValueError:
+        return None
+    return int(w[0]) if len(w) >= 10 and w[0].isdigit() else None
+
+
 def whole_restarts(dem):
     """Steps N of the restart files post/ship.N.restart that are whole: LIGGGHTS printed (and
     flushed) its thermo line for step N, which it writes after the restart file."""
     printed = set()
     for log in glob.glob(os.path.join(dem, "log.liggghts*")):
         with open(log, errors="replace") as f:
-            for line in f:
-                w = line.split()
-                if len(w) == 10 and w[0].isdigit():
-                    printed.add(int(w[0]))
+            printed.update(thermo_step(line) for line in f)
     steps = [int(re.search(r"ship\.(\d+)\.restart$", p).group(1)) for p in glob.glob(os.path.join(dem, "post",
                                                                                                   "ship.*.restart"))]
     return sorted(s for s in steps if s in printed and s > 0)
@@ -444,6 +453,20 @@ def cut_after(path, keep):
         f.writelines(lines)
 
 
+def sheet_and_hull_variables(dem, record):
+    """What the DEM input needs of the hull and the sheet (RUNNER_SET in icefoam.case):
+    the hull's measured waterline length and breadth, and the sheet's characteristic
+    length l_c."""
+    with open(os.path.join(dem, "hull.json")) as f:
+        hull = json.load(f)["measured"]
+    with open(os.path.join(dem, "ice.json")) as f:
+        thickness = json.load(f)["thickness"]
+    m = record["materials"]
+    l_c = lindqvist.characteristic_length(thickness, m["flexural_modulus"], m["flexural_poisson"], m["rho_water"],
+                                          m["gravity"])
+    return {"hull_waterline_length": hull["LWL"], "hull_waterline_breadth": hull["BWL"], "flexural_length": l_c}
+
+
 def run_liggghts(dem, params, np_, resume_step, record):
     """Runs the DEM; a signal stops every rank (mpirun's process group) and the run is
     recorded as stopped. Returns LIGGGHTS's exit status (or 128 + the signal)."""
@@ -451,6 +474,8 @@ def run_liggghts(dem, params, np_, resume_step, record):
     cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.liggghts", "-log", log,
            "-var", "common", paths.COMMON_DEM, "-var", "ship_speed", repr(record["ship_speed_m_s"]),
            "-var", "resume_step", str(resume_step)]
+    for name, value in sheet_and_hull_variables(dem, record).items():
+        cmd += ["-var", name, repr(value)]
     for name, value in params.items():
         if name in case.VARIABLES and name != "common":
             cmd += ["-var", name, value]

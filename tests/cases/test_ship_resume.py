@@ -45,7 +45,7 @@ log = os.path.join(case, "DEM", "log.liggghts")
 runner = subprocess.Popen(RUNNER + [case] + VARS, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
 deadline = time.time() + 300
 while time.time() < deadline and runner.poll() is None:
-    if os.path.isfile(log) and any(l.split()[:1] == ["10000"] and len(l.split()) == 10 for l in open(log)):
+    if os.path.isfile(log) and any(ship_run.thermo_step(l) == 10000 for l in open(log)):
         break
     time.sleep(0.2)
 runner.send_signal(signal.SIGTERM)

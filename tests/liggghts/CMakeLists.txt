@@ -9,7 +9,8 @@ foreach(test driver:styles_and_errors bond_pair:loads_and_rupture bond_beam:eule
              bond_spin:energy_drift
              bond_abort:log_and_stderr
              bond_blowup:names_the_cause
-             rolling_friction:epsd2_deceleration)
+             rolling_friction:epsd2_deceleration
+             active_zone:wake_without_jump)
   string(REPLACE ":" ";" parts ${test})
   list(GET parts 0 subject)
   list(GET parts 1 check)

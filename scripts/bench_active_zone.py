@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""What the active zone (active_zone yes, fix active/zone) saves and whether the answer
+changes (issue 16): the same packings with and without it, all else equal.
+ - the coarse case (cases/ship_5kn_1.5m_coarse): the accuracy study's rows absorber_15
+   (absorbing edges) and absorber_15_zone (the same with the active zone), --members
+   packings each, run --jobs at a time on one core (scripts/run_sensitivity.py's members:
+   complete ones are reused, stopped ones resumed);
+ - with --full, the paper case (cases/ship_5kn_1.5m, packing seed 1) on --np ranks, one
+   after the other so that each has the cores to itself: absorbing edges without and with
+   the active zone.
+For each run: mean and maximum ice resistance over the averaging window, broken bonds, the
+loop time of LIGGGHTS, and what the fix reports (asleep at the end, woken by the zone and by
+load, rebuilds forced). Prints a markdown table; with --out PAGE it replaces the script's
+section there (docs/validation/dem_cost.md).
+Usage: bench_active_zone.py [--members 2] [--jobs 2] [--full] [--np 2] [--report-only]
+                            [--out docs/validation/dem_cost.md]"""
+import argparse
+import glob
+import math
+import os
+import re
+import shutil
+import sys
+
+from icefoam import matrix, paths, report, sensitivity
+
+WITHOUT, WITH = "absorber_15", "absorber_15_zone"
+FULL_CASE = "ship_5kn_1.5m"
+FULL_OUT = os.path.join(paths.ROOT, "runs", "active_zone")
+
+
+def full_dir(row):
+    return os.path.join(FULL_OUT, FULL_CASE, row)
+
+
+def run_full(np_):
+    """The paper case with and without the active zone, one after the other."""
+    queue = [("%s %s" % (FULL_CASE, row), full_dir(row),
+              lambda row=row: matrix.member_command(full_dir(row), FULL_CASE, sensitivity.pairs(row, 0, FULL_CASE),
+                                                    np_))
+             for row in (WITH, WITHOUT)]
+    return matrix.run_members(queue, 1, "bench_active_zone")
+
+
+def loop_seconds(dem):
+    """LIGGGHTS's loop time summed over the run and its resumptions."""
+    total = 0.0
+    for log in glob.glob(os.path.join(dem, "log.liggghts*")):
+        total += sum(float(t) for t in re.findall(r"Loop time of (\S+) on", open(log, errors="replace").read()))
+    return total
+
+
+def zone_report(dem):
+    """(asleep at the end, woken by zone, woken by load, put to sleep, rebuilds forced) of the
+    fix's last message in the run's logs, or None without the active zone."""
+    found = None
+    for log in sorted(glob.glob(os.path.join(dem, "log.liggghts*"))):
+        for m in re.finditer(r"Fix active/zone: (\d+) atoms asleep at the end; this run woke (\d+) by the zone and "
+                             r"(\d+) by load, put (\d+) to sleep, and forced (\d+) rebuilds", open(log).read()):
+            found = tuple(int(g) for g in m.groups())
+    return found
+
+
+def row_line(label, folder):
+    m = matrix.read_member(folder)
+    if m is None:
+        return None, "| %s | (not run) | | | | | | |" % label
+    dem = os.path.join(folder, "DEM")
+    z = zone_report(dem)
+    zone = "-" if z is None else "%d / %d / %d / %d / %d" % z
+    return m, "| %s | %.3f +- %.3f | %.2f | %d | %.1f | %d | %.0f (%d) | %s |" % (
+        label, m["mean_ice_resistance_N"] / 1e6, m["mean_standard_error_N"] / 1e6, m["max_ice_resistance_N"] / 1e6,
+        m["bonds_broken"], m["damage_half_width_m"], m["particles"], loop_seconds(dem), m["cores"], zone)
+
+
+def difference_line(name, a, b):
+    """The change of the mean from a to b against the combined standard error."""
+    if a is None or b is None:
+        return None
+    d = b["mean_ice_resistance_N"] - a["mean_ice_resistance_N"]
+    se = math.hypot(a["mean_standard_error_N"], b["mean_standard_error_N"])
+    return "%s: mean %+.3f MN (%+.0f %%), %.1f combined standard errors; LIGGGHTS time x%.2f" % (
+        name, d / 1e6, 100 * d / a["mean_ice_resistance_N"], abs(d) / se,
+        b["loop_s"] / a["loop_s"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--members", type=int, default=2, help="packings of the coarse case per setting (default 2)")
+    ap.add_argument("--jobs", type=int, default=2, help="coarse members side by side (default 2)")
+    ap.add_argument("--full", action="store_true", help="also the paper case, without and with the active zone")
+    ap.add_argument("--np", type=int, default=2, help="ranks of each paper-case run (default 2)")
+    ap.add_argument("--out-runs", default=os.path.join(paths.ROOT, "runs", "sensitivity"),
+                    help="the coarse members' folders (those of scripts/run_sensitivity.py)")
+    ap.add_argument("--report-only", action="store_true", help="only gather the results and write them")
+    ap.add_argument("--out", help="page whose bench_active_zone.py section to replace")
+    a = ap.parse_args()
+    failed = []
+    if not a.report_only:
+        failed += sensitivity.run(a.out_runs, [WITHOUT, WITH], a.members, 1, a.jobs)
+        if a.full:
+            failed += run_full(a.np)
+    rows = ["| run | mean ice resistance (MN) | max (MN) | bonds broken | damage half width (m) | particles | "
+            "LIGGGHTS loop s (ranks) | asleep at end / woken by zone / by load / put to sleep / rebuilds forced |",
+            "|---|---|---|---|---|---|---|---|"]
+    notes = []
+    runs = [("coarse, packing %d" % (k + 1), sensitivity.member_dir(a.out_runs, WITHOUT, k),
+             sensitivity.member_dir(a.out_runs, WITH, k)) for k in range(a.members)]
+    if a.full or os.path.isdir(full_dir(WITHOUT)):
+        runs.append(("paper case, packing 1", full_dir(WITHOUT), full_dir(WITH)))
+    for label, without, with_zone in runs:
+        found = []
+        for name, folder in (("without", without), ("with the active zone", with_zone)):
+            m, line = row_line("%s, %s" % (label, name), folder)
+            rows.append(line)
+            if m is not None:
+                m["loop_s"] = loop_seconds(os.path.join(folder, "DEM"))
+            found.append(m)
+        note = difference_line(label, *found)
+        if note:
+            notes.append("- " + note)
+    figures = []
+    if a.out and os.path.isdir(full_dir(WITH)):
+        for row, name in ((WITHOUT, "without"), (WITH, "with")):
+            shot = os.path.join(full_dir(row), "DEM", "post", "ice_snapshots.png")
+            if os.path.isfile(shot):
+                target = os.path.join(os.path.dirname(os.path.abspath(a.out)), "figures", "active_zone_%s.png" % name)
+                shutil.copy(shot, target)
+                figures.append("![paper case, %s the active zone](figures/%s)" % (name, os.path.basename(target)))
+    text = ("Absorbing edges of 15 m (`absorber_width 15`) in both runs of a pair; the pair differs only in "
+            "`active_zone`. Mean +- the standard error of the window's batch means (one packing each). Runs of a "
+            "pair shared the machine with each other (coarse) or ran alone one after the other (paper case).\n\n"
+            + "\n".join(rows) + "\n\n" + "\n".join(notes)
+            + ("\n\nThe paper case's top views, coloured by fragment (without, then with the active zone):\n\n"
+               + "\n\n".join(figures) if figures else ""))
+    print(text)
+    if a.out:
+        report.write_section(a.out, "bench_active_zone.py", text)
+    if failed:
+        sys.exit("bench_active_zone: %d run(s) failed: %s" % (len(failed), ", ".join(failed)))
+
+
+if __name__ == "__main__":
+    main()
