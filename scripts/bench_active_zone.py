@@ -22,7 +22,7 @@ import re
 import shutil
 import sys
 
-from icefoam import matrix, paths, report, sensitivity
+from icefoam import matrix, paths, report, sensitivity, ship_run
 
 WITHOUT, WITH = "absorber_15", "absorber_15_zone"
 FULL_CASE = "ship_5kn_1.5m"
@@ -59,6 +59,39 @@ def zone_report(dem):
                              r"(\d+) by load, put (\d+) to sleep, and forced (\d+) rebuilds", open(log).read()):
             found = tuple(int(g) for g in m.groups())
     return found
+
+
+def cost_points(dem):
+    """(atoms awake, wall seconds per simulated second) between consecutive thermo lines of
+    the run's main log (the columns of in.ship_in_ice's thermo_style: step t cpu ... atoms
+    ... asleep)."""
+    rows = [[float(x) for x in line.split()] for line in open(os.path.join(dem, "log.liggghts"), errors="replace")
+            if ship_run.thermo_step(line) is not None]
+    rows = [r for r in rows if r[0] > 0]
+    return [(r[4] - 0.5 * (r[10] + q[10]), (r[2] - q[2]) / (r[1] - q[1]))
+            for q, r in zip(rows, rows[1:]) if r[1] > q[1] and r[2] > q[2]]
+
+
+def plot_cost(path, runs):
+    """Wall time per simulated second against the atoms awake, every thermo interval of the
+    runs ((label, dem) pairs) a point."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for label, dem in runs:
+        pts = cost_points(dem)
+        if pts:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=3, label=label)
+    ax.set_xlabel("atoms awake (mean over the interval)")
+    ax.set_ylabel("wall s per simulated s")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def row_line(label, folder):
@@ -120,6 +153,12 @@ def main():
         if note:
             notes.append("- " + note)
     figures = []
+    if a.out:
+        cost_png = os.path.join(os.path.dirname(os.path.abspath(a.out)), "figures", "active_zone_cost.png")
+        plot_cost(cost_png, [("%s, %s" % (label, name), os.path.join(folder, "DEM")) for label, without, with_zone in runs
+                             for name, folder in (("without", without), ("with", with_zone))
+                             if matrix.read_member(folder) is not None])
+        figures.append("![wall time per simulated second against the atoms awake](figures/active_zone_cost.png)")
     if a.out and os.path.isdir(full_dir(WITH)):
         for row, name in ((WITHOUT, "without"), (WITH, "with")):
             shot = os.path.join(full_dir(row), "DEM", "post", "ice_snapshots.png")
@@ -131,7 +170,8 @@ def main():
             "`active_zone`. Mean +- the standard error of the window's batch means (one packing each). Runs of a "
             "pair shared the machine with each other (coarse) or ran alone one after the other (paper case).\n\n"
             + "\n".join(rows) + "\n\n" + "\n".join(notes)
-            + ("\n\nThe paper case's top views, coloured by fragment (without, then with the active zone):\n\n"
+            + ("\n\nThe cost against the ice awake (each point one thermo interval of a run), then the paper "
+               "case's top views, coloured by fragment, without and with the active zone:\n\n"
                + "\n\n".join(figures) if figures else ""))
     print(text)
     if a.out:
