@@ -22,7 +22,7 @@ import re
 import shutil
 import sys
 
-from icefoam import matrix, paths, report, sensitivity, ship_run
+from icefoam import liggghts, matrix, paths, report, sensitivity, ship_run
 
 WITHOUT, WITH = "absorber_15", "absorber_15_zone"
 FULL_CASE = "ship_5kn_1.5m"
@@ -43,11 +43,10 @@ def run_full(np_):
 
 
 def loop_seconds(dem):
-    """LIGGGHTS's loop time summed over the run and its resumptions."""
-    total = 0.0
-    for log in glob.glob(os.path.join(dem, "log.liggghts*")):
-        total += sum(float(t) for t in re.findall(r"Loop time of (\S+) on", open(log, errors="replace").read()))
-    return total
+    """LIGGGHTS's loop time of the run and its resumptions (the last run of each log; the run 0
+    before it takes microseconds)."""
+    times = [liggghts.loop_time(log) for log in glob.glob(os.path.join(dem, "log.liggghts*"))]
+    return sum(t[0] for t in times if t)
 
 
 def zone_report(dem):
@@ -95,15 +94,17 @@ def plot_cost(path, runs):
 
 
 def row_line(label, folder):
+    """(the member's results with its loop time, or None; its table line)."""
     m = matrix.read_member(folder)
     if m is None:
         return None, "| %s | (not run) | | | | | | |" % label
     dem = os.path.join(folder, "DEM")
+    m["loop_s"] = loop_seconds(dem)
     z = zone_report(dem)
     zone = "-" if z is None else "%d / %d / %d / %d / %d" % z
     return m, "| %s | %.3f +- %.3f | %.2f | %d | %.1f | %d | %.0f (%d) | %s |" % (
         label, m["mean_ice_resistance_N"] / 1e6, m["mean_standard_error_N"] / 1e6, m["max_ice_resistance_N"] / 1e6,
-        m["bonds_broken"], m["damage_half_width_m"], m["particles"], loop_seconds(dem), m["cores"], zone)
+        m["bonds_broken"], m["damage_half_width_m"], m["particles"], m["loop_s"], m["cores"], zone)
 
 
 def difference_line(name, a, b):
@@ -136,7 +137,7 @@ def main():
     rows = ["| run | mean ice resistance (MN) | max (MN) | bonds broken | damage half width (m) | particles | "
             "LIGGGHTS loop s (ranks) | asleep at end / woken by zone / by load / put to sleep / rebuilds forced |",
             "|---|---|---|---|---|---|---|---|"]
-    notes = []
+    notes, complete = [], []   # complete: (label, DEM folder) of every run with results
     runs = [("coarse, packing %d" % (k + 1), sensitivity.member_dir(a.out_runs, WITHOUT, k),
              sensitivity.member_dir(a.out_runs, WITH, k)) for k in range(a.members)]
     if a.full or os.path.isdir(full_dir(WITHOUT)):
@@ -147,7 +148,7 @@ def main():
             m, line = row_line("%s, %s" % (label, name), folder)
             rows.append(line)
             if m is not None:
-                m["loop_s"] = loop_seconds(os.path.join(folder, "DEM"))
+                complete.append(("%s, %s" % (label, name.split()[0]), os.path.join(folder, "DEM")))
             found.append(m)
         note = difference_line(label, *found)
         if note:
@@ -155,9 +156,7 @@ def main():
     figures = []
     if a.out:
         cost_png = os.path.join(os.path.dirname(os.path.abspath(a.out)), "figures", "active_zone_cost.png")
-        plot_cost(cost_png, [("%s, %s" % (label, name), os.path.join(folder, "DEM")) for label, without, with_zone in runs
-                             for name, folder in (("without", without), ("with", with_zone))
-                             if matrix.read_member(folder) is not None])
+        plot_cost(cost_png, complete)
         figures.append("![wall time per simulated second against the atoms awake](figures/active_zone_cost.png)")
     if a.out and os.path.isdir(full_dir(WITH)):
         for row, name in ((WITHOUT, "without"), (WITH, "with")):
