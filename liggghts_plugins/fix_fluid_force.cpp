@@ -21,6 +21,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <unistd.h>
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -38,10 +40,12 @@ namespace cpl = IceFoam::coupling;
 
 namespace {
 
-const char *const VALID_FIELDS = "still_water, frozen_flow FILE";
-const char *const VALID_KEYWORDS[2] = {
-  "level density gravity drag rotational_damping update_every hold",           // still_water
-  "stem velocity density gravity drag rotational_damping update_every hold"};  // frozen_flow
+const char *const VALID_FIELDS = "still_water, frozen_flow FILE, live_flow DIRECTORY";
+const char *const VALID_KEYWORDS[3] = {
+  "level density gravity drag rotational_damping update_every hold",               // still_water
+  "stem velocity density gravity drag rotational_damping update_every hold",       // frozen_flow
+  "stem velocity density gravity drag rotational_damping update_every hold wait"};  // live_flow
+const double POLL_SECONDS = 0.02;  // live_flow: how often a DEM rank looks for the next snapshot
 const double PI = 3.14159265358979323846;
 
 double parse_double(Error *error, const char *key, const char *val)
@@ -76,7 +80,9 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   level(NAN), density(-1.0), gravity(-1.0),
   drag_coefficient(cpl::kDefaultDragCoefficient), rotational_damping(0.0), update_every(1),
-  hold(HOLD_FORCES), hold_checked(false), grid(NULL), store(NULL), nmax_store(0), vector_step(-1)
+  hold(HOLD_FORCES), hold_checked(false), grid(NULL), live_k(-1), live_next(NAN), live_next_known(false),
+  live_ended(false), live_wait(3600.0), live_first(-1), live_face_speed(0.0), live_face_time(NAN),
+  store(NULL), nmax_store(0), vector_step(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix fluid/force needs atom_style granular (radius, rmass, omega, torque)");
@@ -85,16 +91,20 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     std::string msg = std::string("Fix fluid/force: missing fluid field style; valid: ") + VALID_FIELDS;
     error->all(FLERR, msg.c_str());
   }
-  const bool frozen = strcmp(arg[3], "frozen_flow") == 0;
-  if (!frozen && strcmp(arg[3], "still_water") != 0) {
+  const int style = !strcmp(arg[3], "still_water") ? 0 : !strcmp(arg[3], "frozen_flow") ? 1
+                  : !strcmp(arg[3], "live_flow") ? 2 : -1;
+  if (style < 0) {
     std::string msg = std::string("Fix fluid/force: unknown fluid field style '") + arg[3] + "'; valid: " + VALID_FIELDS;
     error->all(FLERR, msg.c_str());
   }
-  if (frozen && narg < 5) error->all(FLERR, "Fix fluid/force: frozen_flow needs the flow grid file: frozen_flow FILE");
-  const std::string valid = VALID_KEYWORDS[frozen];
+  const bool gridded = style > 0;
+  if (style == 1 && narg < 5) error->all(FLERR, "Fix fluid/force: frozen_flow needs the flow grid file: frozen_flow FILE");
+  if (style == 2 && narg < 5)
+    error->all(FLERR, "Fix fluid/force: live_flow needs the fluid run's snapshot directory: live_flow DIRECTORY");
+  const std::string valid = VALID_KEYWORDS[style];
   double stem0 = NAN, ship_speed = NAN;
 
-  for (int iarg = frozen ? 5 : 4; iarg < narg; iarg += 2) {
+  for (int iarg = gridded ? 5 : 4; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if ((" " + valid + " ").find(std::string(" ") + key + " ") == std::string::npos) {
       std::string msg = std::string("Fix fluid/force: unknown keyword '") + key + "' for " + arg[3] +
@@ -114,6 +124,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     else if (!strcmp(key, "drag")) drag_coefficient = parse_double(error, key, val);
     else if (!strcmp(key, "rotational_damping")) rotational_damping = parse_double(error, key, val);
     else if (!strcmp(key, "update_every")) update_every = parse_int(error, key, val);
+    else if (!strcmp(key, "wait")) live_wait = parse_double(error, key, val);
     else if (!strcmp(val, "forces")) hold = HOLD_FORCES;
     else if (!strcmp(val, "field")) hold = HOLD_FIELD;
     else {
@@ -122,11 +133,14 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  if (!frozen && std::isnan(level))
+  if (!gridded && std::isnan(level))
     error->all(FLERR, "Fix fluid/force: still_water needs 'level z0' (height of the free surface)");
-  if (frozen && (std::isnan(stem0) || std::isnan(ship_speed)))
-    error->all(FLERR, "Fix fluid/force: frozen_flow needs 'stem X0' (the stem's x at time 0, where the grid's "
-               "x = 0 lies) and 'velocity V' (the ship's speed along +x, m/s)");
+  if (gridded && (std::isnan(stem0) || std::isnan(ship_speed))) {
+    std::string msg = std::string("Fix fluid/force: ") + arg[3] + " needs 'stem X0' (the stem's x at time 0, where "
+      "the grid's x = 0 lies) and 'velocity V' (the ship's speed along +x, m/s)";
+    error->all(FLERR, msg.c_str());
+  }
+  if (!(live_wait > 0.0)) error->all(FLERR, "Fix fluid/force: wait must be > 0 (seconds)");
   if (density <= 0.0) error->all(FLERR, "Fix fluid/force: needs 'density rho_w' with rho_w > 0");
   if (gravity <= 0.0) error->all(FLERR, "Fix fluid/force: needs 'gravity g' with g > 0 (acts along -z)");
   if (drag_coefficient < 0.0) error->all(FLERR, "Fix fluid/force: drag must be >= 0");
@@ -134,9 +148,21 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   if (update_every < 1) error->all(FLERR, "Fix fluid/force: update_every must be >= 1");
 
   try {
-    if (frozen) {
+    if (style == 1) {
       grid = new cpl::GridField(arg[4], stem0, ship_speed, density, gravity);
       field.reset(grid);
+    } else if (style == 2) {
+      live_dir = arg[4];
+      if (wait_for_snapshot(0, NULL) != cpl::SnapshotState::Ready) {
+        std::string msg = std::string("Fix fluid/force: live_flow ") + live_dir + ": the fluid run ended without "
+          "writing snapshot_000000.bin (see its log; system/couplingGrid's writeFrom)";
+        error->all(FLERR, msg.c_str());
+      }
+      grid = new cpl::GridField(cpl::snapshotPath(live_dir, 0), stem0, ship_speed, density, gravity);
+      field.reset(grid);
+      live_k = live_first = 0;
+      live_face_speed = grid->faceSpeed();
+      live_face_time = grid->time();
     } else {
       field.reset(new cpl::StillWater(level, density, gravity));
     }
@@ -202,6 +228,7 @@ void FixFluidForce::setup(int)
 {
   check_gravity();
   if (!hold_checked) check_hold();
+  if (!live_dir.empty()) advance_live(true);
   if (grid) check_grid();
   sample_field();
   evaluate_and_apply();
@@ -209,7 +236,8 @@ void FixFluidForce::setup(int)
 
 void FixFluidForce::post_force(int)
 {
-  const bool update_step = update->ntimestep % update_every == 0;
+  const bool new_snapshot = !live_dir.empty() && advance_live(false);
+  const bool update_step = new_snapshot || update->ntimestep % update_every == 0;
   if (update_step) sample_field();
   if (update_step || hold == HOLD_FIELD)
     evaluate_and_apply();
@@ -247,12 +275,128 @@ void FixFluidForce::check_grid()
   }
   if (comm->me == 0) {
     char msg[400];
-    snprintf(msg, sizeof(msg), "Fix fluid/force: frozen_flow grid of %ld nodes, x [%g, %g] y [%g, %g] z [%g, %g] "
+    snprintf(msg, sizeof(msg), "Fix fluid/force: %s grid of %ld nodes, x [%g, %g] y [%g, %g] z [%g, %g] "
              "now; %.0f of %.0f particles over it; largest flow speed on its front and side faces %.3g m/s\n",
-             grid->nodes(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z(), all[1], all[0], grid->faceSpeed());
+             live_dir.empty() ? "frozen_flow" : "live_flow", grid->nodes(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(),
+             hi.z(), all[1], all[0], grid->faceSpeed());
     if (screen) fputs(msg, screen);
     if (logfile) fputs(msg, logfile);
   }
+}
+
+// live_flow: waits until snapshot k of the fluid run exists or the run has ended. Every
+// rank polls the directory itself (no rank spins in a collective while the fluid, on the
+// same cores, computes); they agree because a snapshot is renamed into place before any
+// marker is written (cpl::snapshotState).
+cpl::SnapshotState FixFluidForce::wait_for_snapshot(long k, std::string *marker)
+{
+  const double start = MPI_Wtime();
+  double next_note = 60.0;
+  for (;;) {
+    const cpl::SnapshotState state = cpl::snapshotState(live_dir, k, marker);
+    if (state != cpl::SnapshotState::Pending) return state;
+    const double waited = MPI_Wtime() - start;
+    if (waited > live_wait) {
+      char msg[600];
+      snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: no snapshot %ld and no done or failed marker "
+               "after %.0f s (keyword wait): the fluid run has stopped writing; the DEM stops here, its restart "
+               "files are intact", live_dir.c_str(), k, waited);
+      error->one(FLERR, msg);
+    }
+    if (comm->me == 0 && waited > next_note) {
+      char msg[400];
+      snprintf(msg, sizeof(msg), "Fix fluid/force: waiting %.0f s for the fluid's snapshot %ld in %s\n", waited, k,
+               live_dir.c_str());
+      if (screen) fputs(msg, screen);
+      if (logfile) fputs(msg, logfile);
+      next_note += 60.0;
+    }
+    usleep(static_cast<useconds_t>(POLL_SECONDS * 1e6));
+  }
+}
+
+// live_flow: brings in the snapshot that holds at this step's time t = step x dt: snapshot k
+// holds from the first step with t >= t_k until the step before t >= t_{k+1}, so the DEM
+// takes whatever number of substeps the two time steps give, the remainder carried. A step
+// that passes two snapshot times, a fluid run that failed, or one that ended before t stops
+// the run. starting (setup, also after a restart): snapshots before t are skipped unread.
+// Returns whether another snapshot was loaded.
+bool FixFluidForce::advance_live(bool starting)
+{
+  const double t = update->ntimestep * update->dt, tol = 1e-6 * update->dt;
+  long k = live_k;
+  if (live_k == live_first && t < grid->time() - tol) {
+    char msg[400];
+    snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: its first snapshot is at t = %g s, after the DEM's "
+             "t = %g s: the fluid must write from before the DEM starts (system/couplingGrid's writeFrom and "
+             "timeOffset)", live_dir.c_str(), grid->time(), t);
+    error->all(FLERR, msg);
+  }
+  for (;;) {
+    if (!live_next_known && !live_ended) {
+      std::string marker;
+      const cpl::SnapshotState state = wait_for_snapshot(k + 1, &marker);
+      int codes[2] = {static_cast<int>(state), -static_cast<int>(state)}, agreed[2];
+      MPI_Allreduce(codes, agreed, 2, MPI_INT, MPI_MAX, world);
+      if (agreed[0] != -agreed[1]) error->all(FLERR, "Fix fluid/force: live_flow: the ranks disagree on the snapshots");
+      if (state == cpl::SnapshotState::Failed) {
+        std::string msg = "Fix fluid/force: live_flow " + live_dir + ": the fluid run failed before snapshot " +
+          std::to_string(k + 1) + " (the DEM stops here; its restart files are intact): " + marker;
+        error->all(FLERR, msg.c_str());
+      }
+      live_ended = state == cpl::SnapshotState::Done;
+      if (!live_ended) {
+        try {
+          live_next = cpl::GridField::snapshotTime(cpl::snapshotPath(live_dir, k + 1));
+        } catch (const std::exception &e) {
+          error->one(FLERR, (std::string("Fix fluid/force: ") + e.what()).c_str());
+        }
+        live_next_known = true;
+      }
+    }
+    if (live_ended || t < live_next - tol) break;
+    ++k;
+    live_next_known = false;
+  }
+  if (!starting && k > live_k + 1) {
+    char msg[400];
+    snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow: one DEM step (dt = %g s) passes %ld fluid snapshots "
+             "(%ld to %ld): the DEM step must not be longer than the fluid's", update->dt, k - live_k, live_k + 1, k);
+    error->all(FLERR, msg);
+  }
+  const bool loaded = k != live_k;
+  if (loaded) {
+    try {
+      grid->load(cpl::snapshotPath(live_dir, k));
+    } catch (const std::exception &e) {
+      error->one(FLERR, (std::string("Fix fluid/force: ") + e.what()).c_str());
+    }
+    live_k = k;
+    if (starting) live_first = k;
+    const double face = grid->faceSpeed();
+    if (face > live_face_speed) {
+      live_face_speed = face;
+      live_face_time = grid->time();
+    }
+  }
+  if (live_ended && !live_next_known && t > grid->time() + update->dt) {
+    char msg[400];
+    snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: the fluid run ended at t = %g s (its last snapshot); "
+             "the DEM is at t = %g s: run the fluid as long as the DEM", live_dir.c_str(), grid->time(), t);
+    error->all(FLERR, msg);
+  }
+  return loaded;
+}
+
+void FixFluidForce::post_run()
+{
+  if (live_dir.empty() || comm->me != 0) return;
+  char msg[400];
+  snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: snapshots %ld to %ld used (t = %g s now); largest flow "
+           "speed on the grid's front and side faces %.3g m/s (snapshot at t = %g s)\n", live_dir.c_str(), live_first,
+           live_k, grid->time(), live_face_speed, live_face_time);
+  if (screen) fputs(msg, screen);
+  if (logfile) fputs(msg, logfile);
 }
 
 // Holding the loads over an update interval Delta = N dt delays the restoring

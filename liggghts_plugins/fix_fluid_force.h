@@ -12,10 +12,11 @@ FixStyle(fluid/force,FixFluidForce)
 #define LMP_FIX_FLUID_FORCE_H
 
 #include <memory>
+#include <string>
 
 #include "fix.h"
 
-namespace IceFoam { namespace coupling { class FluidField; class GridField; } }
+namespace IceFoam { namespace coupling { class FluidField; class GridField; enum class SnapshotState; } }
 
 namespace LAMMPS_NS {
 
@@ -26,6 +27,7 @@ class FixFluidForce : public Fix {
   int setmask();
   void setup(int);
   void post_force(int);
+  void post_run();
   double compute_vector(int);
   double memory_usage();
 
@@ -49,7 +51,17 @@ class FixFluidForce : public Fix {
   int update_every;
   int hold;                  // what stays constant between updates
   bool hold_checked;
-  IceFoam::coupling::GridField *grid;  // the field, when it is a frozen flow (owned by field)
+  IceFoam::coupling::GridField *grid;  // the field, when it is a frozen or live flow (owned by field)
+
+  // live_flow: the fluid run's snapshot directory and where the run is in it
+  std::string live_dir;      // empty: not live
+  long live_k;               // the snapshot loaded
+  double live_next;          // the time of snapshot live_k + 1, once it exists
+  bool live_next_known;
+  bool live_ended;           // the fluid run has ended normally after snapshot live_k
+  double live_wait;          // s to wait for a snapshot before giving up
+  long live_first;           // the first snapshot this run used
+  double live_face_speed, live_face_time;  // largest face speed of the snapshots used, and when
 
   double **store;            // per-atom loads and fluid samples
   int nmax_store;
@@ -63,6 +75,8 @@ class FixFluidForce : public Fix {
   void check_gravity();
   void check_hold();
   void check_grid();
+  IceFoam::coupling::SnapshotState wait_for_snapshot(long k, std::string *marker);
+  bool advance_live(bool starting);
 };
 
 }

@@ -50,4 +50,11 @@ add_test(NAME coupling.frozen_flow.analytic_fields
 set_tests_properties(coupling.frozen_flow.analytic_fields PROPERTIES LABELS "coupling;liggghts" TIMEOUT 180
   PROCESSORS 2)
 
+# fix fluid/force live_flow: synthetic snapshots of a fluid run: which snapshot holds at each DEM
+# step, live transport = recorded playback bit for bit, 1 against 2 ranks, the failures of a fluid run
+add_test(NAME coupling.live_flow.snapshots
+  COMMAND ${ICE_COUPLING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_live_flow.py $<TARGET_FILE:liggghts-ice>
+          ${CMAKE_CURRENT_BINARY_DIR}/live_flow)
+set_tests_properties(coupling.live_flow.snapshots PROPERTIES LABELS "coupling;liggghts" TIMEOUT 180 PROCESSORS 2)
+
 icefoam_test_environment()

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// GridField (the frozen-flow level's field) against analytic fields: trilinear
+// GridField (the frozen and live levels' field) against analytic fields: trilinear
 // interpolation is exact for fields linear in x, y, z, so a linear field must come
 // back to round-off at any point, on a grid carried with the ship and on the
-// mirrored half of a half grid. Format: docs/reference/flow_grid.md.
+// mirrored half of a half grid; a live snapshot's surface from alpha is exact for a
+// linear surface smeared over one cell. Format: docs/reference/flow_grid.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <cstdlib>
 #include <functional>
 #include <random>
 #include <stdexcept>
@@ -17,6 +20,7 @@
 
 using IceFoam::coupling::FluidSample;
 using IceFoam::coupling::GridField;
+using IceFoam::coupling::SnapshotState;
 using Vec = Eigen::Vector3d;
 
 namespace {
@@ -51,6 +55,36 @@ std::string write_grid(const std::string &name, const Grid &g, const Field &f,
         double v[6];
         f(p, v);
         for (int c = 0; c < 6; ++c) out << v[c] << (c < 5 ? " " : "\n");
+      }
+  return path;
+}
+
+// A live snapshot (format version 2) of the field f under the free surface eta(x, y):
+// alpha = clamp(1/2 + (eta - z) / dz, 0, 1), an interface smeared over one cell, whose
+// trapezoid integral over the nodes is exactly eta - z_0 (one node in the ramp).
+std::string write_snapshot(const std::string &name, const Grid &g, const Field &f,
+                           const std::function<double(double, double)> &eta, double time,
+                           const std::function<bool(int, int, int)> &dry = nullptr)
+{
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream out(path, std::ios::binary);
+  out.precision(17);
+  out << "# icefoam flow grid 2\n# test snapshot\nspeed " << g.speed << "\nhull_sha256 0\ntime " << time
+      << "\nmirror_y " << (g.mirror_y ? 1 : 0) << "\norigin " << g.origin.x() << " " << g.origin.y() << " "
+      << g.origin.z() << "\nspacing " << g.spacing.x() << " " << g.spacing.y() << " " << g.spacing.z() << "\ncounts "
+      << g.n[0] << " " << g.n[1] << " " << g.n[2] << "\ncolumns ux uy uz gx gy gz alpha\ndata float32\n";
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        float row[7];
+        const Vec p = g.origin + Vec(i * g.spacing.x(), j * g.spacing.y(), k * g.spacing.z());
+        double v[6];
+        f(p, v);
+        for (int c = 0; c < 6; ++c) row[c] = static_cast<float>(v[c]);
+        row[6] = static_cast<float>(std::min(1.0, std::max(0.0, 0.5 + (eta(p.x(), p.y()) - p.z()) / g.spacing.z())));
+        if (dry && dry(i, j, k))
+          for (float &c : row) c = NAN;
+        out.write(reinterpret_cast<const char *>(row), sizeof(row));
       }
   return path;
 }
@@ -207,4 +241,105 @@ TEST(GridField, ClearErrors)
     return t.replace(at, t.find(' ', at) - at, "nan");
   });
   EXPECT_NE(partial.find(":12: a node without water has nan in all 6 columns"), std::string::npos) << partial;
+}
+
+// float32 values of a linear field: exact to float rounding (2^-24 relative)
+TEST(GridField, LiveSnapshotSurfaceFromAlpha)
+{
+  Grid g;
+  g.origin.z() = -4.0;  // node layers -4 ... 1: the surface lies inside the grid
+  auto eta = [](double x, double y) { return 0.2 + 0.01 * x - 0.02 * y; };
+  GridField field(write_snapshot("live.snap", g, linear, eta, 1.25), 0.0, V, RHO, G);
+  EXPECT_EQ(field.time(), 1.25);
+  EXPECT_EQ(GridField::snapshotTime(::testing::TempDir() + "live.snap"), 1.25);
+  field.update(0.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(-19.9, 1.9), uy(0.1, 11.9), uz(-3.9, -1.1);
+  for (int n = 0; n < 100; ++n) {
+    const Vec p(ux(rng), uy(rng), uz(rng));
+    const FluidSample s = field.sample(p);
+    EXPECT_NEAR(s.surface_elevation, eta(p.x(), p.y()), 1e-6) << "eta = z0 + integral of alpha dz at " << p.transpose();
+    double exact[6];
+    linear(p, exact);  // in the water, below the layer the interface crosses: trilinear, exact
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(s.velocity[a], exact[a], 1e-6);
+    EXPECT_NEAR(s.pressure_gradient.x(), exact[3], 1e-4);
+  }
+  EXPECT_NEAR(field.sample(Vec(-5.0, -3.0, -2.0)).surface_elevation, eta(-5.0, 3.0), 1e-6) << "mirrored";
+  EXPECT_EQ(field.sample(Vec(40.0, 3.0, -2.0)).surface_elevation, 0.0) << "outside: the calm level";
+}
+
+TEST(GridField, LiveSnapshotAirTakesTheWaterBelow)
+{
+  Grid g;
+  g.origin.z() = -4.0;  // layers -4 ... 1; eta = 0.3: alpha 0.8 at z = 0 (water), 0 at z = 1 (air)
+  auto flat = [](double, double) { return 0.3; };
+  GridField field(write_snapshot("air.snap", g, linear, flat, 0.0), 0.0, V, RHO, G);
+  field.update(0.0);
+  for (double z : {0.5, 0.9, 1.5}) {  // in the air: the layer z = 0, the water just below the surface
+    const Vec p(-7.3, 4.4, z);
+    double exact[6];
+    linear(Vec(p.x(), p.y(), 0.0), exact);
+    const FluidSample s = field.sample(p);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(s.velocity[a], exact[a], 1e-6) << "z = " << z;
+    EXPECT_NEAR(s.surface_elevation, 0.3, 1e-6);
+  }
+  // a column through the hull (a NaN node) has no surface: its neighbours' count
+  auto hull = [](int i, int j, int k) { return i == 5 && j == 0 && k == 0; };
+  GridField cut(write_snapshot("hull.snap", g, linear, [](double x, double) { return 0.1 * x; }, 0.0, hull),
+                0.0, V, RHO, G);
+  cut.update(0.0);
+  const double x5 = g.origin.x() + 5 * g.spacing.x();
+  EXPECT_NEAR(cut.sample(Vec(x5 + 0.5, 0.0, -2.0)).surface_elevation, 0.1 * (x5 + 2.0), 1e-6)
+    << "only column i = 6 counts";
+}
+
+TEST(GridField, LiveSnapshotErrorsAndLoad)
+{
+  Grid g;
+  g.origin.z() = -4.0;
+  auto flat = [](double, double) { return 0.0; };
+  const std::string good = write_snapshot("good.snap", g, linear, flat, 2.0);
+  GridField field(good, 0.0, V, RHO, G);
+  Grid other = g;
+  other.speed = 1.5;
+  try {
+    field.load(write_snapshot("slow.snap", other, linear, flat, 2.1));
+    ADD_FAILURE() << "a snapshot at another speed was loaded";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("ship speed of 1.5 m/s"), std::string::npos) << e.what();
+  }
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string cut = ::testing::TempDir() + "cut.snap";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 28);
+  const std::string msg = error_of(cut);
+  EXPECT_NE(msg.find("the data end after 18116 of 18144 bytes"), std::string::npos) << msg;
+  const std::string v1 = write_grid("v1.grid", g, linear);
+  try {
+    GridField::snapshotTime(v1);
+    ADD_FAILURE() << "a version-1 grid has no time";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("not a live snapshot"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GridField, SnapshotStates)
+{
+  const std::string dir = ::testing::TempDir() + "snapshots_states";
+  std::remove((dir + "/done").c_str());
+  std::remove((dir + "/failed").c_str());
+  std::remove(IceFoam::coupling::snapshotPath(dir, 0).c_str());
+  EXPECT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  std::string marker;
+  EXPECT_EQ(IceFoam::coupling::snapshotPath(dir, 12), dir + "/snapshot_000012.bin");
+  EXPECT_EQ(IceFoam::coupling::snapshotState(dir, 0, &marker), SnapshotState::Pending);
+  std::ofstream(IceFoam::coupling::snapshotPath(dir, 0)) << "x";
+  EXPECT_EQ(IceFoam::coupling::snapshotState(dir, 0, &marker), SnapshotState::Ready);
+  std::ofstream(dir + "/done") << "snapshots 1 last_time 0";
+  EXPECT_EQ(IceFoam::coupling::snapshotState(dir, 0, &marker), SnapshotState::Ready) << "written before the marker";
+  EXPECT_EQ(IceFoam::coupling::snapshotState(dir, 1, &marker), SnapshotState::Done);
+  EXPECT_EQ(marker, "snapshots 1 last_time 0");
+  std::ofstream(dir + "/failed") << "iceInterFoam exit 1";
+  EXPECT_EQ(IceFoam::coupling::snapshotState(dir, 1, &marker), SnapshotState::Failed);
+  EXPECT_EQ(marker, "iceInterFoam exit 1");
 }

@@ -72,17 +72,21 @@ class StillWater : public FluidField {
   double level_, density_, gravity_;
 };
 
-// A steady flow around the moving hull, given on a regular grid in the ship's frame
-// and carried with the ship: the frozen-flow level. File format, frame and sampling
-// rules: docs/reference/flow_grid.md. The stem is at x_s(t) = stem0 + V t; a point X
-// samples the grid at X - (x_s, 0, 0), mirrored in y = 0 for a half grid; outside
-// the grid, and where no node around it holds water, the water is still.
+// A flow around the moving hull, given on a regular grid in the ship's frame and carried
+// with the ship: the frozen-flow level (one steady grid, format version 1) and the live
+// level (one snapshot per fluid step, version 2, loaded by load()). Formats, frame and
+// sampling rules: docs/reference/flow_grid.md. The stem is at x_s(t) = stem0 + V t; a
+// point X samples the grid at X - (x_s, 0, 0), mirrored in y = 0 for a half grid;
+// outside the grid, and where no node around it holds water, the water is still.
 class GridField : public FluidField {
  public:
   // Reads the file; throws std::runtime_error naming the file (and line) on any
   // malformed or inconsistent content, and when the file's ship speed is not
   // ship_speed (a field made for another speed).
   GridField(const std::string &path, double stem0, double ship_speed, double density, double gravity);
+
+  // Replaces the field by another file (a live snapshot), with the same checks.
+  void load(const std::string &path);
 
   void update(double time) override { stem_ = stem0_ + speed_ * time; }
   FluidSample sample(const Eigen::Vector3d &x) const override;
@@ -93,19 +97,35 @@ class GridField : public FluidField {
   // The grid box in the earth frame at the last update (y from -upper.y for a half grid).
   Eigen::Vector3d lower() const;
   Eigen::Vector3d upper() const;
-  double surface() const { return surface_; }
   long nodes() const { return static_cast<long>(n_[0]) * n_[1] * n_[2]; }
+  // The snapshot's time on the DEM's clock (version 2); NaN for a steady grid (version 1).
+  double time() const { return time_; }
+
+  // The time line of a version-2 snapshot, read from its header alone.
+  static double snapshotTime(const std::string &path);
 
  private:
   double stem0_, speed_, stem_, density_, gravity_;
-  double surface_ = 0.0;
+  double time_ = 0.0;
   bool mirror_y_ = false;
   Eigen::Vector3d origin_, spacing_;
   int n_[3] = {0, 0, 0};
-  std::vector<double> values_;  // 6 per node: u (3), non-hydrostatic grad p (3); NaN: no water
+  std::vector<double> values_;   // 6 per node: u (3), non-hydrostatic grad p (3); NaN: no water
+  std::vector<double> surface_;  // free-surface elevation per column (i, j); NaN: none (the hull)
 
   const double *node(int i, int j, int k) const { return &values_[6 * ((static_cast<size_t>(k) * n_[1] + j) * n_[0] + i)]; }
+  double surfaceAt(double x, double y) const;
 };
+
+// The live level's snapshots in a directory (docs/reference/flow_grid.md, "Live
+// snapshots"): snapshot_000000.bin, ... written by the fluid run, `done` when it ended
+// normally, `failed` when its launcher saw it die.
+enum class SnapshotState { Ready, Pending, Done, Failed };
+std::string snapshotPath(const std::string &directory, long k);
+// Whether snapshot k exists, or else whether the fluid run has ended (normally or not;
+// *marker gets the marker file's text). A snapshot is always renamed into place before
+// a marker is written, so every reader that asks after the marker appeared gets the same answer.
+SnapshotState snapshotState(const std::string &directory, long k, std::string *marker);
 
 }  // namespace coupling
 }  // namespace IceFoam
