@@ -41,6 +41,9 @@ Description
     - fvOptions sources, optional local time stepping (localEuler)
     - cell velocities from face fluxes by reconstructFlux.H, not
       fvc::reconstruct (wrong on skewed cells in Debian's build)
+    - with system/couplingGrid: a snapshot of U, grad(p_rgh) and alpha.water
+      on a grid carried with the ship after every time step, for the DEM
+      (couplingGridWriter; docs/reference/flow_grid.md)
 
     Built with wmake against Debian's OpenFOAM v1912 (see cfd_solver/README.md).
 \*---------------------------------------------------------------------------*/
@@ -59,6 +62,7 @@ Description
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "reconstructFlux.H"
+#include "couplingGridWriter.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -84,6 +88,9 @@ int main(int argc, char *argv[])
     #include "createUfIfPresent.H"
 
     turbulence->validate();
+
+    // Live coupling grid for the DEM: inactive without system/couplingGrid
+    couplingGridWriter couplingGrid(mesh, U, p_rgh, alpha1);
 
     if (!LTS)
     {
@@ -171,8 +178,11 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        couplingGrid.write();
         runTime.printExecutionTime(Info);
     }
+
+    couplingGrid.end();
 
     Info<< "End\n" << endl;
 
