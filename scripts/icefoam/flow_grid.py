@@ -1,7 +1,9 @@
 """The coupling grid file: a fluid field on a regular grid in the ship's frame, read by
 `fix fluid/force frozen_flow` (coupling/src/grid_field.cpp). Format and meaning:
 docs/reference/flow_grid.md. This module writes, reads and checks such files; the
-OpenFOAM side that fills one from a double-body solution is icefoam.hull_cfd.sample."""
+OpenFOAM side that fills one from a double-body solution is icefoam.hull_cfd.sample.
+read_snapshot reads a live snapshot (format version 2, written by iceInterFoam, set up by
+icefoam.hull_cfd.live); column_surface gives its free surface per column."""
 import hashlib
 import math
 
@@ -82,6 +84,66 @@ def read(path):
                 surface=float(header["surface"][0]), mirror_y=header["mirror_y"][0] == "1",
                 origin=[float(v) for v in header["origin"]], spacing=[float(v) for v in header["spacing"]],
                 counts=(nx, ny, nz), values=data.reshape(nz, ny, nx, len(COLUMNS)))
+
+
+MAGIC_LIVE = "# icefoam flow grid 2"
+COLUMNS_LIVE = COLUMNS + ("alpha",)
+
+
+def read_snapshot(path):
+    """A live snapshot (version 2): a dict with time, speed, hull_sha256, mirror_y, origin,
+    spacing, counts (nx, ny, nz), comments (the '#' lines after the first, without '# ') and
+    values, an array (nz, ny, nx, 7) of float (ux uy uz gx gy gz alpha; NaN where no fluid cell
+    holds the node)."""
+    with open(path, "rb") as f:
+        blob = f.read()
+    lines, pos = [], 0
+    while True:
+        end = blob.find(b"\n", pos)
+        if end < 0:
+            raise FlowGridError("%s: no 'data float32' line" % path)
+        line = blob[pos:end].decode("ascii", errors="replace")
+        pos = end + 1
+        if not lines and line != MAGIC_LIVE:
+            raise FlowGridError("%s: not a live snapshot (first line %r, expected %r)" % (path, line, MAGIC_LIVE))
+        lines.append(line)
+        if line == "data float32":
+            break
+    header = {}
+    comments = []
+    for line in lines[1:-1]:
+        if line.startswith("#"):
+            comments.append(line[2:] if line.startswith("# ") else line[1:])
+        elif line.split():
+            header[line.split()[0]] = line.split()[1:]
+    try:
+        nx, ny, nz = (int(v) for v in header["counts"])
+        out = dict(time=float(header["time"][0]), speed=float(header["speed"][0]),
+                   hull_sha256=header["hull_sha256"][0], mirror_y=header["mirror_y"][0] == "1",
+                   origin=[float(v) for v in header["origin"]], spacing=[float(v) for v in header["spacing"]],
+                   counts=(nx, ny, nz), comments=comments)
+    except (KeyError, IndexError, ValueError) as e:
+        raise FlowGridError("%s: bad or missing header line (%s)" % (path, e))
+    if tuple(header.get("columns", ())) != COLUMNS_LIVE:
+        raise FlowGridError("%s: columns %s, expected %s" % (path, " ".join(header.get("columns", [])),
+                                                            " ".join(COLUMNS_LIVE)))
+    n = nx * ny * nz * len(COLUMNS_LIVE)
+    if len(blob) - pos != 4 * n:
+        raise FlowGridError("%s: %d bytes after 'data float32', expected %d (%d x %d x %d nodes, 7 float32 each)"
+                            % (path, len(blob) - pos, 4 * n, nx, ny, nz))
+    out["values"] = np.frombuffer(blob, dtype="<f4", count=n, offset=pos).astype(float).reshape(
+        nz, ny, nx, len(COLUMNS_LIVE))
+    return out
+
+
+def column_surface(grid):
+    """The free surface per column (ny, nx) of a live snapshot, as the DEM takes it:
+    eta = z_0 + integral of alpha dz over the column (trapezoid rule over the nodes, alpha = 1
+    below the bottom node); NaN for a column with a NaN node (the hull)."""
+    alpha = grid["values"][..., 6]
+    dz = grid["spacing"][2]
+    eta = grid["origin"][2] + dz * (alpha.sum(axis=0) - 0.5 * (alpha[0] + alpha[-1]))
+    return np.where(np.isfinite(alpha).all(axis=0), eta, np.nan)
 
 
 def node_coordinates(grid):

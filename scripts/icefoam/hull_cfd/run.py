@@ -3,13 +3,18 @@
     scripts/run_hull.py --case run/h2 --speed-kn 5 --ramp 30 --end 40 [--np 2]   # transient
     scripts/run_hull.py --case run/h2 --speed-kn 0 --end 20        # hull at rest, static mesh
     scripts/run_hull.py --case run/h2db --speed-kn 5 [--np 2]      # steady (mesh_hull --double-body)
+    scripts/run_hull.py --case run/h2 --speed-kn 5 --ramp 30 --end 60 --coupling-grid 40   # + live grid
 
 Transient (a hullCalmWater case): iceInterFoam, VOF, earth-fixed frame, water at rest, the
 whole mesh moves with the ship (solid-body surge). Writes system/caseParameters,
 constant/motionTable (surge x(t) of the ramp v(t) = V (1 - cos(pi t / ramp)) / 2 for
 t < ramp, V after), constant/dynamicMeshDict (staticFvMesh for speed 0), restores 0/ from
 0.orig, runs setAlphaField + setFields, then iceInterFoam serially or decomposePar +
-mpirun -np N + (optionally) reconstructPar.
+mpirun -np N + (optionally) reconstructPar. --coupling-grid T0 also writes system/couplingGrid
+(icefoam.hull_cfd.live): iceInterFoam then writes a snapshot of the water on a grid carried with
+the ship after every step from T0 - 2 maxDeltaT on, into CASE/couplingGrid/, snapshot time =
+fluid time - T0 (docs/reference/flow_grid.md, "Live snapshots"); without the option an earlier
+run's system/couplingGrid is removed.
 
 Steady (a hullDoubleBody case, mesh_hull --double-body): simpleFoam in the ship frame on the
 water cells of the same mesh, the calm surface z = 0 a symmetryPlane (the double-body flow,
@@ -33,6 +38,7 @@ import numpy as np
 
 from .. import materials, openfoam, paths
 from ..case import KNOT
+from . import live
 from .resistance import resistance
 
 RHO_WATER, GRAVITY = materials.DEFAULT["rho_water"], materials.DEFAULT["gravity"]
@@ -105,6 +111,14 @@ def main(argv=None):
                     help="steady: SIMPLE iterations at most (default 1000; it stops when the residuals are down)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks (1 = serial; 2 on this machine)")
     ap.add_argument("--no-reconstruct", action="store_true", help="leave the parallel fields decomposed")
+    ap.add_argument("--coupling-grid", type=float, default=None, metavar="T0",
+                    help="transient: write the live coupling grid (system/couplingGrid): a snapshot after every "
+                         "step from fluid time T0 - 2 maxDeltaT on, time = fluid time - T0, in CASE/couplingGrid/")
+    ap.add_argument("--coupling-spacing", type=float, default=None,
+                    help=f"node spacing of the coupling grid [m] (default {live.SPACING:g})")
+    ap.add_argument("--coupling-write-fields", action="store_true",
+                    help="with --coupling-grid: iceInterFoam also writes the fields it interpolates at the write "
+                         "times (for checks)")
     ap.add_argument("--setup-only", action="store_true", help="write the dictionaries, run nothing")
     a = ap.parse_args(argv)
 
@@ -116,7 +130,15 @@ def main(argv=None):
     info_path = os.path.join(case, "meshInfo.json")
     minfo = json.load(open(info_path)) if os.path.exists(info_path) else {}
     V = a.speed_kn * KNOT
+    if (a.coupling_spacing is not None or a.coupling_write_fields) and a.coupling_grid is None:
+        print("run_hull: --coupling-spacing and --coupling-write-fields need --coupling-grid T0", file=sys.stderr)
+        return 2
     if minfo.get("model") == "doubleBody":
+        if a.coupling_grid is not None:
+            print(f"run_hull: {case} is a steady double-body case: --coupling-grid is for the transient (VOF) case "
+                  "(the live grid follows iceInterFoam's moving hull; the double body's grid is "
+                  "scripts/sample_flow.py's frozen one)", file=sys.stderr)
+            return 2
         given = [o for o in TRANSIENT_ONLY if getattr(a, o) is not None]
         if given:
             sys.exit(f"run_hull: {case} is a steady double-body case (mesh_hull --double-body): "
@@ -157,6 +179,25 @@ kInf            1e-6;
 epsilonInf      1e-9;
 CofR            {moment_centre(minfo)};
 """)
+    grid_dict = os.path.join(case, "system", "couplingGrid")
+    if a.coupling_grid is None:
+        if os.path.exists(grid_dict):
+            os.remove(grid_dict)     # an earlier run's: this run writes no snapshots
+    else:
+        if not a.coupling_grid < a.end:
+            print(f"run_hull: --coupling-grid {a.coupling_grid:g} s: needs a time before --end {a.end:g} s",
+                  file=sys.stderr)
+            return 2
+        try:
+            grid = live.write_coupling_grid(case, a.coupling_grid, V, max_dt=a.max_dt,
+                                            spacing=a.coupling_spacing or live.SPACING,
+                                            write_fields=a.coupling_write_fields)
+        except live.LiveGridError as e:
+            print(f"run_hull: {e}", file=sys.stderr)
+            return 2
+        print(f"run_hull: coupling grid {' x '.join(map(str, grid['counts']))} nodes, spacing "
+              f"{grid['spacing']:g} m, from fluid time {grid['write_from']:g} s on, time = fluid time - "
+              f"{a.coupling_grid:g} s -> {grid['directory']}")
     dyn = os.path.join(case, "constant", "dynamicMeshDict")
     tmpl_dyn = os.path.join(paths.COMMON_CFD, "hullCalmWater", "constant", "dynamicMeshDict")
     if V == 0:
@@ -189,10 +230,33 @@ CofR            {moment_centre(minfo)};
                 max_co=a.max_co, max_dt=a.max_dt, wall_s_per_sim_s=round(t_solve / a.end, 4))
     if minfo.get("cells"):
         info["cell_steps_per_s"] = round(minfo["cells"] * steps / t_solve)
+    if a.coupling_grid is not None:
+        info["coupling_grid"] = coupling_grid_cost(log, grid)
     with open(os.path.join(case, "runInfo.json"), "w") as f:
         json.dump(info, f, indent=1)
     print(f"run_hull: {case}: {steps} steps, {t_solve:.0f} s wall ({t_solve / a.end:.3g} s per simulated s, "
           f"{info.get('cell_steps_per_s', 0):.3g} cell-steps per s), np {a.np}")
+
+
+def coupling_grid_cost(log, grid):
+    """The coupling grid's layout and what iceInterFoam's log says of it: snapshots written, the
+    writer's wall per snapshot [ms] and its share of the fluid's own step."""
+    out = dict(time_offset=grid["time_offset"], write_from=grid["write_from"], counts=grid["counts"],
+               nodes=grid["nodes"], spacing=grid["spacing"], directory=grid["directory"])
+    m = re.search(r"^couplingGrid: .*?: \d+ nodes .*?, (\d+) found", log, re.M)
+    if m:
+        out["found"] = int(m.group(1))
+    m = re.search(r"^couplingGrid: (\d+) snapshots in", log, re.M)
+    if m:
+        out["snapshots"] = int(m.group(1))
+    m = re.search(r"^couplingGrid: writer ([0-9.eE+-]+) ms per snapshot.*?(?:per step ([0-9.eE+-]+) ms.*?"
+                  r"adds ([0-9.eE+-]+) %)?$", log, re.M)
+    if m:
+        out["writer_ms_per_snapshot"] = float(m.group(1))
+        if m.group(2):
+            out["fluid_ms_per_step"] = float(m.group(2))
+            out["writer_percent_of_step"] = float(m.group(3))
+    return out
 
 
 def run_steady(a, case, minfo, V):
