@@ -47,4 +47,13 @@ add_test(NAME cfd.sample_flow.double_body_grid
                  "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
 set_tests_properties(cfd.sample_flow.double_body_grid PROPERTIES TIMEOUT 300 LABELS "cfd")
 
+# The live coupling grid (iceInterFoam's snapshots with system/couplingGrid, run_hull --coupling-grid):
+# refusals of bad dictionaries, the hull at rest (flat surface from alpha, still water), 5 kn against
+# OpenFOAM's own sampling at the moved nodes, serial vs mpirun -np 2. h = 4 m, 2 m spacing; ~20 s on 2 cores.
+add_test(NAME cfd.coupling_grid.live_snapshots
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_coupling_grid.py"
+                 "${ICEFOAM_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(cfd.coupling_grid.live_snapshots PROPERTIES
+    TIMEOUT 180 PROCESSORS 2 LABELS "cfd;mpi")
+
 icefoam_test_environment()
