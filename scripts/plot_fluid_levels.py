@@ -2,7 +2,8 @@
 """The paper's Figures 10a and 10b for one case at several fluid levels: (a) the water
 resistance of the hull, (b) the ice resistance, side by side, from completed runs of the
 same case (DEM/post/resistance.txt, summary.json; at fluid_level frozen the water
-resistance is the double body's, CFD/runInfo.json, constant in time; still water has none).
+resistance is the double body's, CFD/runInfo.json, constant in time; at live the transient's
+history, CFD_live/postProcessing/forces, on the DEM's clock; still water has none).
 Ice resistance drawn as its 1 s running mean with the mean over the averaging window;
 the published values of Ni et al. (2020) as lines. With --page PAGE it also writes a table
 of the runs (means, maxima, broken bonds, DEM wall time) into the script's section there.
@@ -16,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from icefoam import liggghts, reference, report
+from icefoam import liggghts, live_fluid, reference, report
 
 
 def main():
@@ -46,6 +47,12 @@ def main():
         level = json.load(open(os.path.join(post, "run.json")))["parameters"].get("fluid_level", "still")
         R = json.load(open(cfd))["R"] if level == "frozen" and os.path.isfile(cfd) else None
         record = json.load(open(os.path.join(post, "run.json")))
+        if level == "live" and "live_warmup_s" in record:   # the transient on the DEM's clock
+            t_w, R_w = live_fluid.water_resistance(case, record["live_warmup_s"])
+            window = (t_w >= lo) & (t_w <= hi)
+            R = float(np.mean(R_w[window])) if window.any() else None
+            ax_w.plot(t_w, R_w / 1e3, color=line.get_color(), lw=1,
+                      label="%s: transient VOF%s" % (label, ", mean %.1f kN" % (R / 1e3) if R else ""))
         log = os.path.join(case, "DEM", "log.liggghts")
         timing = liggghts.loop_time(log) if os.path.isfile(log) else None
         loop = "%.0f (%d)" % (timing[0], record["ranks"]) if timing else "-"
@@ -53,7 +60,7 @@ def main():
             label, level, s["mean_ice_resistance_N"] / 1e6, s.get("mean_standard_error_N", float("nan")) / 1e6,
             s["max_ice_resistance_N"] / 1e6, s["bonds_broken"], "%.1f" % (R / 1e3) if R else "-",
             loop, record["commit"]))
-        if R is not None:
+        if R is not None and level == "frozen":
             ax_w.plot([t[0], t[-1]], [R / 1e3, R / 1e3], color=line.get_color(), lw=2,
                       label="%s: double body %.1f kN (constant)" % (label, R / 1e3))
         elif level == "still":

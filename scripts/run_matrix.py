@@ -14,7 +14,7 @@ Resolutions: paper (cases/ship_5kn_1.5m: 0.75 m spheres, random packing, 100 x 1
 of minutes to hours per member on 2 cores) and smoke (cases/ship_smoke, seconds: to test
 the machinery; 1.5 m ice only).
 
-Usage: run_matrix.py [--level still|frozen] [--resolution paper|smoke] [--studies validation speed thickness]
+Usage: run_matrix.py [--level still|frozen|live] [--resolution paper|smoke] [--studies validation speed thickness]
                      [--members 3] [--np 2] [--jobs 1] [--out runs/matrix] [--report DIR] [--report-only]"""
 import argparse
 import os
@@ -25,7 +25,7 @@ from icefoam import case, matrix, paths
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--level", default="still", help="fluid level: still or frozen (live: not built)")
+    ap.add_argument("--level", default="still", help="fluid level: still, frozen or live")
     ap.add_argument("--resolution", choices=sorted(matrix.RESOLUTIONS), default="paper")
     ap.add_argument("--studies", nargs="+", choices=sorted(matrix.STUDIES), default=sorted(matrix.STUDIES))
     ap.add_argument("--members", type=int, default=3, help="packings per case (default 3)")

@@ -15,7 +15,7 @@ class CaseError(ValueError):
 
 
 class Variable(object):
-    """A case variable: unit, kind ('number', 'integer', 'choice', 'path'), the valid range
+    """A case variable: unit, kind ('number', 'integer', 'choice', 'file', 'folder'), the valid range
     [lo, hi] (either end None: open; open_lo: lo itself is not valid), choices, and what it is."""
 
     def __init__(self, unit, what, kind="number", lo=None, hi=None, open_lo=False, choices=(), auto=False,
@@ -27,8 +27,8 @@ class Variable(object):
         """The valid values, in words."""
         if self.kind == "choice":
             return " or ".join(self.choices)
-        if self.kind == "path":
-            return "an existing folder" if self.group == "case" else "an existing file"
+        if self.kind in ("file", "folder"):
+            return "an existing " + self.kind
         lo = "" if self.lo is None else ("%s %g" % (">" if self.open_lo else ">=", self.lo))
         hi = "" if self.hi is None else "<= %g" % self.hi
         text = ("an integer " if self.kind == "integer" else "a number ") + " and ".join(p for p in (lo, hi) if p)
@@ -42,7 +42,7 @@ class Variable(object):
             if text not in self.choices:
                 raise CaseError("%s = %s: must be %s" % (name, text, self.valid()))
             return text
-        if self.kind == "path":
+        if self.kind in ("file", "folder"):
             return text
         try:
             value = float(text)
@@ -84,7 +84,7 @@ VARIABLES = {
     "print_every": V("s", "interval of the resistance samples", lo=0, open_lo=True),
     "output_every": V("s", "interval of VTK dumps, restart files and progress lines", lo=0, open_lo=True),
     "hull_resolution": V("m", "triangle size of the hull mesh", lo=0.05, hi=10),
-    "common": V("", "the shared model's folder (Allrun passes its absolute path)", "path"),
+    "common": V("", "the shared model's folder (Allrun passes its absolute path)", "folder"),
     "bond_damping": V("", "fraction of critical damping of each bond mode", lo=0, hi=1, group="model"),
     "bond_weibull": V("", "Weibull modulus of the bond strengths: 0 (all equal) or >= 1", lo=0, hi=100, group="model"),
     "bond_radius_factor": V("", "bond radius / the smaller sphere's radius (the paper's R_eq: 0.5)", lo=0, hi=1,
@@ -105,13 +105,19 @@ VARIABLES = {
                    "bond's rupture force", lo=0, hi=1, open_lo=True, group="model"),
     "sleep_speed": V("", "active zone: ice outside the zone slower than this fraction of the ship speed falls "
                      "asleep", lo=0, hi=1, open_lo=True, group="model"),
-    "fluid_level": V("", "the water: still (flat, at rest) or frozen (the steady double-body flow around the hull, "
-                     "carried with the ship; docs/reference/flow_grid.md)", "choice", choices=("still", "frozen"),
-                     group="model"),
+    "fluid_level": V("", "the water: still (flat, at rest), frozen (the steady double-body flow around the hull, "
+                     "carried with the ship; docs/reference/flow_grid.md) or live (the transient VOF around the "
+                     "moving hull, run beside the DEM, one snapshot per fluid step)", "choice",
+                     choices=("still", "frozen", "live"), group="model"),
     "flow_grid": V("", "frozen: a flow grid file made for this hull and speed (scripts/sample_flow.py); without "
-                   "it the runner makes one in CFD/", "path", group="model"),
-    "flow_cell_size": V("m", "frozen: cell size h of the double body's mesh the runner makes", lo=0.25, hi=16,
+                   "it the runner makes one in CFD/", "file", group="model"),
+    "flow_cell_size": V("m", "frozen and live: cell size h of the CFD mesh the runner makes", lo=0.25, hi=16,
                         group="model"),
+    "flow_snapshots": V("", "live: the snapshot folder of an earlier live run of this hull and speed "
+                        "(CFD_live/couplingGrid), played back instead of running the fluid", "folder", group="model"),
+    "live_warmup": V("s", "live: fluid time before the DEM's t = 0; auto: the 10 s speed ramp plus one ship length "
+                     "at full speed", lo=0, hi=1e4, open_lo=True, auto=True, group="model"),
+    "fluid_ranks": V("", "live: MPI ranks of the fluid run (beside the DEM's)", "integer", 1, 1024, group="model"),
     "rho_water": V("kg/m^3", "water density", lo=500, hi=2000, group="materials"),
     "gravity": V("m/s^2", "gravitational acceleration", lo=0, hi=100, open_lo=True, group="materials"),
     "rho_ice": V("kg/m^3", "ice particle density (below the water's)", lo=100, hi=2000, group="materials"),
@@ -135,14 +141,15 @@ VARIABLES = {
     "hull_flare_angle": V("deg", "hull side against the vertical at half the bow length", lo=0, hi=89,
                           group="hull"),
     "hull_stl": V("", "a closed, outward hull STL of one's own (x forward, z = 0 the waterline, stem at x = 0) "
-                  "instead of the parametric hull", "path", group="hull"),
+                  "instead of the parametric hull", "file", group="hull"),
 }
 # what the runner sets itself: never from a case or --var
 RUNNER_SET = {"ship_speed": "the ship speed in m/s, which the runner converts from speed_kn",
               "resume_step": "the step of the restart file a resumed run starts from (run_ship_case.py --resume)",
               "hull_waterline_length": "the hull's waterline length (m), measured on its STL (DEM/hull.json)",
               "hull_waterline_breadth": "the hull's waterline breadth (m), measured on its STL (DEM/hull.json)",
-              "flexural_length": "the sheet's characteristic length l_c (m) with flexural_modulus (Lindqvist)"}
+              "flexural_length": "the sheet's characteristic length l_c (m) with flexural_modulus (Lindqvist)",
+              "flow_snapshot_dir": "live: the folder the fluid run writes its snapshots into (or flow_snapshots)"}
 
 
 # Named sets of model variables (run_ship_case.py --preset NAME; a --var of the same name wins).

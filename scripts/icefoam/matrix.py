@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from . import case, lindqvist, materials, paths, reference, report, ship_run
+from . import case, lindqvist, live_fluid, materials, paths, reference, report, ship_run
 
 STUDIES = {"validation": [(3.0, 1.5), (5.0, 1.5)],
            "speed": [(3.0, 1.5), (5.0, 1.5), (7.0, 1.5)],
@@ -24,7 +24,7 @@ STUDIES = {"validation": [(3.0, 1.5), (5.0, 1.5)],
 # base case of each resolution: paper = the paper's spheres and sheet; smoke = the CI case
 # (1.5 m spheres, one HCP layer: only 1.5 m ice, a few seconds), to test the machinery
 RESOLUTIONS = {"paper": "ship_5kn_1.5m", "smoke": "ship_smoke"}
-LEVELS = ("still", "frozen")   # live: not built (issue 14)
+LEVELS = ("still", "frozen", "live")
 
 
 def entries(studies):
@@ -84,7 +84,8 @@ def member_command(folder, base_case, pairs, np_):
 
 def command(out, level, resolution, speed_kn, thickness, member, np_):
     """A matrix member's command (member_command); at the frozen level each member solves its
-    own double body (about 25 s on 2 cores at h = 2 m)."""
+    own double body (about 25 s on 2 cores at h = 2 m), at the live level it runs its own
+    transient beside its DEM (one rank)."""
     return member_command(member_dir(out, speed_kn, thickness, member), RESOLUTIONS[resolution],
                           [("fluid_level", level)] + overrides(resolution, speed_kn, thickness, member), np_)
 
@@ -92,8 +93,7 @@ def command(out, level, resolution, speed_kn, thickness, member, np_):
 def run(out, level, resolution, studies, members, np_, jobs):
     """Runs every member not yet complete, jobs at a time; returns the failed members."""
     if level not in LEVELS:
-        raise case.CaseError("fluid level %s: only %s are built (live: issue 14)"
-                             % (level, ", ".join(LEVELS)))
+        raise case.CaseError("fluid level %s: must be %s" % (level, " or ".join(LEVELS)))
     if resolution == "smoke" and any(h != 1.5 for _, h in entries(studies)):
         raise case.CaseError("the smoke resolution (one layer of 1.5 m spheres) makes only 1.5 m ice: "
                              "leave out the thickness study")
@@ -170,6 +170,10 @@ def read_member(folder):
         time.mktime(time.strptime(r["started"][:19], "%Y-%m-%dT%H:%M:%S"))
     cfd = os.path.join(folder, "CFD", "runInfo.json")
     water = json.load(open(cfd))["R"] if os.path.isfile(cfd) else None   # the double body (frozen)
+    if "live_warmup_s" in r:   # the transient's mean over the ice's averaging window
+        t, R = live_fluid.water_resistance(folder, r["live_warmup_s"])
+        window = (t >= s["t_bow_in_s"]) & (t <= s["t_far_edge_s"])
+        water = float(np.mean(R[window])) if window.any() else None
     dumps = s.get("crack_sequence", {}).get("dumps", [])
     return {"mean_ice_resistance_N": s["mean_ice_resistance_N"], "water_resistance_N": water,
             "max_ice_resistance_N": s["max_ice_resistance_N"],
@@ -298,7 +302,8 @@ def write_report(folder, cases, level, resolution):
         water = ("Water resistance: none at the still-water level (the hull CFD runs on its own: "
                  "docs/validation/hull_cfd_grid_study.md).")
     else:
-        water = "Water resistance (the double body of member 0; Ni et al. 2020, Table 2: %s): %s." % (
+        water = "Water resistance (%s of member 0; Ni et al. 2020, Table 2: %s): %s." % (
+            "the double body" if level == "frozen" else "the transient's mean over the ice's averaging window",
             ", ".join("%g kn %.0f kN" % (v, r / 1e3) for v, r in sorted(reference.NI_2020_WATER.items())),
             "; ".join("%g kn, %g m: %s" % (c["speed_kn"], c["thickness_m"], "%.1f kN" % (c["water_resistance_N"] / 1e3)
                                           if c.get("water_resistance_N") else "-") for c in cases))

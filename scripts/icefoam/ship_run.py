@@ -24,7 +24,8 @@ import sys
 import tempfile
 import time
 
-from . import case, flow_grid, hull as hull_geometry, ice_resistance, ice_sheet, lindqvist, materials, paths, reference
+from . import case, flow_grid, hull as hull_geometry, ice_resistance, ice_sheet, lindqvist, live_fluid, materials, \
+    paths, reference
 from . import report, stl
 from .case import CaseError
 
@@ -39,7 +40,9 @@ def _model_defaults():
         for var, value in case.read_variables(os.path.join(paths.COMMON_DEM, name)).items():
             if var in case.VARIABLES and case.VARIABLES[var].group == "model":
                 found[var] = (value, "cases/common/DEM/" + name)
-    found["flow_cell_size"] = ("2", "scripts/icefoam/ship_run.py")   # h of the double body (hull_cfd_grid_study)
+    found["flow_cell_size"] = ("2", "scripts/icefoam/ship_run.py")   # h of the CFD mesh (hull_cfd_grid_study)
+    found["live_warmup"] = ("auto", "scripts/icefoam/ship_run.py")
+    found["fluid_ranks"] = ("1", "scripts/icefoam/ship_run.py")      # the DEM, far dearer, gets the rest
     return found
 
 
@@ -155,6 +158,17 @@ def check_consistency(values, where):
                                                    where["fluid_level"]))
     elif "flow_grid" in v and not os.path.isfile(v["flow_grid"]):
         errors.append("flow_grid = %s (%s): no such file" % (v["flow_grid"], where["flow_grid"]))
+    if "flow_snapshots" in v and v["fluid_level"] != "live":
+        errors.append("flow_snapshots = %s (%s) is the live level's, but fluid_level = %s (%s): give fluid_level "
+                      "live, or no flow_snapshots" % (v["flow_snapshots"], where["flow_snapshots"], v["fluid_level"],
+                                                      where["fluid_level"]))
+    elif "flow_snapshots" in v and not os.path.isfile(os.path.join(v["flow_snapshots"], "done")):
+        errors.append("flow_snapshots = %s (%s) holds no finished fluid run (no 'done' file in it)"
+                      % (v["flow_snapshots"], where["flow_snapshots"]))
+    if v["live_warmup"] != "auto" and v["live_warmup"] < live_fluid.RAMP:
+        errors.append("live_warmup = %g s (%s) ends inside the hull's %g s speed ramp: the DEM's ship would move at "
+                      "full speed in water that does not yet" % (v["live_warmup"], where["live_warmup"],
+                                                                  live_fluid.RAMP))
     if errors:
         raise CaseError("; ".join(errors))
 
@@ -245,20 +259,48 @@ def make_flow(dem, params, values, np_):
     params["flow_grid"] = "flow_grid.dat"
 
 
-def check_given_flow_grid(params, values):
-    """A flow_grid given by the user must have been made at this speed around this case's
-    hull: checked on the hull made aside, before anything of an earlier run is touched."""
-    if "flow_grid" not in values:
+def first_snapshot(folder):
+    return os.path.join(folder, "snapshot_000000.bin")
+
+
+def check_given_flow(params, values):
+    """A flow_grid or flow_snapshots given by the user must have been made at this speed around
+    this case's hull: checked on the hull made aside, before anything of an earlier run is touched."""
+    name = "flow_grid" if "flow_grid" in values else "flow_snapshots" if "flow_snapshots" in values else None
+    if name is None:
         return
     aside = tempfile.mkdtemp(prefix="hull_check_")
     try:
         make_hull(aside, params, values)
-        flow_grid.check_matches(flow_grid.read_header(values["flow_grid"]), values["flow_grid"],
-                                case.ship_speed(params), os.path.join(aside, "hull.stl"))
-    except flow_grid.FlowGridError as e:
-        raise CaseError("flow_grid (--var): %s" % e)
+        given = values[name]
+        header = flow_grid.read_header(given) if name == "flow_grid" else flow_grid.read_snapshot(first_snapshot(given))
+        flow_grid.check_matches(header, given, case.ship_speed(params), os.path.join(aside, "hull.stl"))
+    except (flow_grid.FlowGridError, OSError) as e:
+        raise CaseError("%s (--var): %s" % (name, e))
     finally:
         shutil.rmtree(aside)
+
+
+def start_fluid(dem, params, values, hull):
+    """fluid_level live: the snapshot folder the DEM reads, either the recorded one given
+    (flow_snapshots, played back) or that of the fluid run started here in the background
+    (icefoam.live_fluid), which is returned (None for playback), and the run's warm-up (s of
+    fluid time before the DEM's t = 0; None for playback)."""
+    given = values.get("flow_snapshots")
+    if given:
+        say("flow: playing back the fluid run recorded in %s" % given)
+        return os.path.abspath(given), None, None
+    speed = case.ship_speed(params)
+    warmup = values["live_warmup"]
+    if warmup == "auto":
+        warmup = live_fluid.default_warmup(speed, hull["length"])
+    fluid = live_fluid.LiveFluid(os.path.dirname(dem), os.path.join(dem, "hull.stl"), params["speed_kn"],
+                                 values["flow_cell_size"], warmup, values["run_time"], values["fluid_ranks"], dem)
+    fluid.start()
+    say("flow: transient VOF (h = %g m, %d rank(s)) started beside the DEM in %s; %.1f s of fluid time before "
+        "the DEM's t = 0; logs DEM/log.fluid_mesh, DEM/log.fluid_run" % (
+            values["flow_cell_size"], values["fluid_ranks"], os.path.dirname(fluid.snapshots), warmup))
+    return fluid.snapshots, fluid, warmup
 
 
 def case_box(params, hull):
@@ -467,13 +509,19 @@ def sheet_and_hull_variables(dem, record):
     return {"hull_waterline_length": hull["LWL"], "hull_waterline_breadth": hull["BWL"], "flexural_length": l_c}
 
 
-def run_liggghts(dem, params, np_, resume_step, record):
-    """Runs the DEM; a signal stops every rank (mpirun's process group) and the run is
-    recorded as stopped. Returns LIGGGHTS's exit status (or 128 + the signal)."""
+def run_liggghts(dem, params, np_, resume_step, record, fluid=None):
+    """Runs the DEM (beside the live fluid, if given); a signal stops every rank (mpirun's
+    process group) and the fluid, and the run is recorded as stopped. Returns LIGGGHTS's exit
+    status (or 128 + the signal)."""
     log = "log.liggghts" if resume_step == 0 else "log.liggghts.from%d" % resume_step
-    cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.liggghts", "-log", log,
-           "-var", "common", paths.COMMON_DEM, "-var", "ship_speed", repr(record["ship_speed_m_s"]),
-           "-var", "resume_step", str(resume_step)]
+    live = "flow_snapshot_dir" in record
+    # beside a fluid run, every rank may use every core: Open MPI would bind both jobs' ranks to the same
+    cmd = ["mpirun", "--allow-run-as-root"] + (["--bind-to", "none"] if live else []) + [
+        "-np", str(np_), paths.LIGGGHTS_ICE, "-in", "in.liggghts", "-log", log,
+        "-var", "common", paths.COMMON_DEM, "-var", "ship_speed", repr(record["ship_speed_m_s"]),
+        "-var", "resume_step", str(resume_step)]
+    if live:
+        cmd += ["-var", "flow_snapshot_dir", record["flow_snapshot_dir"]]
     for name, value in sheet_and_hull_variables(dem, record).items():
         cmd += ["-var", name, repr(value)]
     for name, value in params.items():
@@ -490,6 +538,8 @@ def run_liggghts(dem, params, np_, resume_step, record):
             os.killpg(proc.pid, signal.SIGTERM)
         except ProcessLookupError:
             pass
+        if fluid:
+            fluid.stop()
     previous = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)}
     try:
         rc = proc.wait()
@@ -506,6 +556,12 @@ def run_liggghts(dem, params, np_, resume_step, record):
             else "No whole restart file yet: run again with --force"))
         return 128 + caught[0]
     say("DEM run done (%.0f s wall on %d ranks)" % (time.time() - start, np_))
+    if fluid:
+        if rc != 0:
+            fluid.stop()
+        else:
+            record["fluid_status"] = fluid.wait()
+            say("fluid run done (exit %s), %.0f s after the DEM's start" % (record["fluid_status"], time.time() - start))
     return rc
 
 
@@ -528,6 +584,9 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
         if not steps:
             raise CaseError("%s: no whole restart file to resume from: run again with --force" % dem)
         params = record["parameters"]
+        if "flow_snapshot_dir" in record and not os.path.isfile(os.path.join(record["flow_snapshot_dir"], "done")):
+            raise CaseError("%s: the live fluid run stopped with the DEM (no 'done' in %s); a resumed DEM would wait "
+                            "for snapshots nobody writes: run again with --force" % (dem, record["flow_snapshot_dir"]))
         resume_step, dt = steps[-1], float(params["dt"])
         cut_after(os.path.join(dem, "post", "resistance.txt"), lambda t: t <= resume_step * dt * (1 + 1e-12))
         kept_breaks = os.path.join(dem, "post", "broken_bonds.to%d" % resume_step)
@@ -540,7 +599,7 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
     else:
         _, params, values = load(case_dir, overrides)
         check_geometry(values)
-        check_given_flow_grid(params, values)
+        check_given_flow(params, values)
         earlier = read_record(dem)
         if not force and earlier and earlier.get("status") == "complete" and \
                 earlier.get("inputs") == inputs_key(dem, overrides):
@@ -555,14 +614,25 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
         report_settings(values, hull)
         if values["fluid_level"] == "frozen":
             make_flow(dem, params, values, np_)
-        make_ice(dem, params, np_, hull)
-        choose_dt(dem, params, values, np_)
+        snapshots, fluid, warmup = start_fluid(dem, params, values, hull) if values["fluid_level"] == "live" \
+            else (None, None, None)
+        try:
+            make_ice(dem, params, np_, hull)
+            choose_dt(dem, params, values, np_)
+        except BaseException:
+            if fluid:
+                fluid.stop()
+            raise
         record = {"case": os.path.dirname(dem), "parameters": params, "overrides": [list(o) for o in overrides],
                   "materials": materials.load(overrides), "ship_speed_m_s": case.ship_speed(params), "ranks": np_,
                   "commit": report.commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "status": "running",
                   "inputs": inputs_key(dem, overrides)}
+        if snapshots:
+            record["flow_snapshot_dir"] = snapshots
+        if warmup is not None:
+            record["live_warmup_s"] = warmup
         write_record(dem, record)
-        rc = run_liggghts(dem, params, np_, 0, record)
+        rc = run_liggghts(dem, params, np_, 0, record, fluid)
     if rc >= 128:
         sys.exit(rc)
     if rc != 0:

@@ -15,6 +15,7 @@ case_test(cases.ship_smoke.kill_and_resume test_ship_resume.py 900 "cases;mpi" 2
 case_test(cases.bad_inputs.catalogue test_bad_inputs.py 300 "cases")
 case_test(cases.ship_smoke.derived_settings test_derived_settings.py 600 "cases;mpi" 2)
 case_test(cases.ship_smoke.frozen_flow test_ship_frozen.py 900 "cases;mpi;cfd" 2)
+case_test(cases.ship_smoke.live_flow test_ship_live.py 900 "cases;mpi;cfd" 2)
 case_test(cases.matrix.smoke_validation test_matrix.py 900 "cases;mpi" 2)
 case_test(cases.sensitivity.smoke_rows test_sensitivity.py 900 "cases;mpi" 2)
 add_test(NAME cases.presets.valid_and_overridable COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_presets.py ${CMAKE_SOURCE_DIR})

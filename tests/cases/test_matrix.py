@@ -44,7 +44,7 @@ testing.check(again.returncode == 0 and again.stdout.count("complete") == 2 and 
                for d in ("3kn_1.5m", "5kn_1.5m")], "the same command again runs nothing (members complete)")
 testing.check(json.load(open(os.path.join(work, "report", "summary.json")))["cases"] == summary["cases"],
               "... and reports the same numbers")
-bad = subprocess.run(CMD + ["--level", "live"], capture_output=True, text=True, errors="replace")
-testing.check(bad.returncode != 0 and "only still, frozen are built" in bad.stderr, "an unbuilt fluid level is refused",
+bad = subprocess.run(CMD + ["--level", "cfd"], capture_output=True, text=True, errors="replace")
+testing.check(bad.returncode != 0 and "must be still or frozen or live" in bad.stderr, "an unknown fluid level is refused",
               bad.stderr.strip()[-120:])
 testing.finish()

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""The smoke case at the live-CFD level (fluid_level live): the runner starts the transient
+VOF around the case's hull (mesh_hull.py + run_hull.py --coupling-grid, h = 2 m, 23 144
+cells, one rank) beside the DEM (one rank), which takes each snapshot of the fluid as its
+clock reaches it. Checks:
+ - the run completes, the fluid with it, and writes the same output files as the other levels;
+ - every particle lies over the coupling grid at the start; the fix reports the snapshots used;
+ - far from the hull (40-48 m ahead of the stem, where the double body's flow is below 1 % of
+   V), free spheres in the recorded snapshots keep their hydrostatic draft within 2 % (the
+   surface from alpha is the calm level there) and drift less than 0.05 V x 3 s;
+ - recorded playback (--var flow_snapshots, the first run's folder, no fluid run) gives the same
+   ice result as the live transport, bit for bit (resistance history and broken bonds);
+ - the runner refuses playback of a folder without a finished fluid run, and a warm-up inside
+   the speed ramp.
+Usage: test_ship_live.py REPO_ROOT WORK_DIR"""
+import glob
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+from icefoam import case, flow_grid, ice_sheet, liggghts, paths, ship_run, testing
+
+root, work = sys.argv[1], os.path.join(sys.argv[2], "live")
+RUNNER = ["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py")]
+LIVE_WARMUP = 12.0    # s: the 10 s ramp and 2 s at speed (a CI-sized warm-up; the default is one ship length more)
+LIVE = ["--var", "fluid_level", "live", "--var", "live_warmup", repr(LIVE_WARMUP), "--var", "run_time", "3"]
+shutil.rmtree(work, ignore_errors=True)
+
+
+def run(name, extra, expect_fail=False):
+    folder = os.path.join(work, name)
+    ship_run.copy_case("ship_smoke", folder)
+    p = subprocess.run(RUNNER + [folder, "--np", "1", "--no-setup"] + extra, capture_output=True, text=True,
+                       errors="replace")
+    print(p.stdout[-2500:], p.stderr[-2000:])
+    if expect_fail:
+        return folder, p
+    if p.returncode != 0:
+        testing.fail("%s did not run (exit %d)" % (name, p.returncode))
+    with open(os.path.join(folder, "DEM", "post", "summary.json")) as f:
+        return folder, p.stdout, json.load(f)
+
+
+def history(folder):
+    post = os.path.join(folder, "DEM", "post")
+    return [open(os.path.join(post, n), "rb").read() for n in ("resistance.txt", "broken_bonds.txt")]
+
+
+live_dir, live_out, live = run("live", LIVE)
+with open(os.path.join(live_dir, "DEM", "post", "run.json")) as f:
+    record = json.load(f)
+testing.check(record.get("fluid_status") == 0, "the fluid run beside the DEM finished", "exit %s" % record.get("fluid_status"))
+outputs = sorted(n for n in os.listdir(os.path.join(live_dir, "DEM", "post")) if not n.endswith((".vtk", ".restart")))
+expected = ["broken_bonds.txt", "final.txt", "ice_snapshots.png", "initial.txt", "resistance.png", "resistance.txt",
+            "run.json", "summary.json"]
+testing.check(outputs == expected, "the same output files as at the other levels", " ".join(outputs))
+log = open(os.path.join(live_dir, "DEM", "log.liggghts"), errors="replace").read()
+grid_line = [l for l in log.splitlines() if l.startswith("Fix fluid/force: live_flow grid")]
+used = [l for l in log.splitlines() if re.search(r"live_flow .*: snapshots \d+ to \d+ used", l)]
+testing.check(grid_line and "particles over it" in grid_line[0], "the fix reports the grid over the sheet",
+              grid_line[0] if grid_line else "no grid line in DEM/log.liggghts")
+testing.check(bool(used), "the fix reports the snapshots used", used[-1] if used else "none")
+
+# the live water far from the hull: free spheres (no contacts) 40-48 m ahead of the stem, where the
+# double body's flow is below 1 % of V, floating in the recorded snapshots for 3 s
+snapshots = ship_run.live_fluid.snapshot_dir(live_dir)
+D, RHO_I, RHO_W, G = 1.5, 900.0, 1025.0, 9.81
+z_eq = ice_sheet.hydrostatic_shift(np.zeros(1), D, RHO_I, RHO_W)
+draft = D / 2 - z_eq
+V = case.KNOT * 5
+far = os.path.join(work, "far")
+os.makedirs(far)
+script = liggghts.PREAMBLE.format(box="30 70 -20 20 -6 4", procs="1 1 1") + liggghts.ice_contact() + """
+lattice sc 1.6 origin 0 0 {oz}
+region sheet block 42 50 -4 4 {z} {z2} units box
+create_atoms 1 region sheet units box
+set group all diameter {d} density {rho_i}
+timestep 1e-3
+fix water all fluid/force live_flow {snap} stem 0 velocity {v} density {rho_w} gravity {g} drag 0.5 update_every 10 hold field
+fix integ all nve/sphere
+fix grav all gravity {g} vector 0 0 -1
+write_dump all custom start.txt id x y z
+run 3000
+write_dump all custom end.txt id x y z
+""".format(oz=(z_eq / 1.6) % 1.0, z=z_eq - 0.01, z2=z_eq + 0.01, d=D, rho_i=RHO_I, snap=snapshots, v=V, rho_w=RHO_W, g=G)
+liggghts.run(paths.LIGGGHTS_ICE, script, workdir=far)
+start, end = (np.loadtxt(os.path.join(far, n), skiprows=9, ndmin=2) for n in ("start.txt", "end.txt"))
+start, end = start[np.argsort(start[:, 0])], end[np.argsort(end[:, 0])]
+# the surface the spheres float on at the end: the snapshot that holds at t = 3 s, bilinear per column
+held = max((flow_grid.read_snapshot(p) for p in glob.glob(os.path.join(snapshots, "snapshot_*.bin"))),
+           key=lambda g: g["time"] if g["time"] <= 3.0 else -1e9)
+eta_columns = flow_grid.column_surface(held)
+fx = (end[:, 1] - V * 3.0 - held["origin"][0]) / held["spacing"][0]
+fy = (np.abs(end[:, 2]) - held["origin"][1]) / held["spacing"][1]
+i, j = fx.astype(int), fy.astype(int)
+tx, ty = fx - i, fy - j
+eta = ((1 - tx) * (1 - ty) * eta_columns[j, i] + tx * (1 - ty) * eta_columns[j, i + 1]
+       + (1 - tx) * ty * eta_columns[j + 1, i] + tx * ty * eta_columns[j + 1, i + 1])
+dz = abs((end[:, 3] - eta).mean() - z_eq) / draft
+drift = np.max(np.hypot(end[:, 1] - start[:, 1], end[:, 2] - start[:, 2]))
+testing.check(len(end) == len(start) > 0 and dz < 0.02, "far from the hull the live water floats the ice at its "
+              "hydrostatic draft below the local surface (2 %)",
+              "%d spheres, height above the surface off by %.2f %% of the %.3f m draft after 3 s (the surface there "
+              "lies at %.3f m: the transient's set-down)" % (len(end), 100 * dz, draft, eta.mean()))
+testing.check(drift < 0.05 * V * 3.0, "and moves it less than 0.05 V in 3 s",
+              "largest drift %.3f m (%.3f V x 3 s)" % (drift, drift / (V * 3.0)))
+
+play_dir, play_out, play = run("playback", LIVE + ["--var", "flow_snapshots", ship_run.live_fluid.snapshot_dir(live_dir)])
+testing.check("transient VOF" not in play_out and "playing back" in play_out,
+              "playback reads the recorded snapshots and runs no fluid")
+testing.check(history(play_dir) == history(live_dir),
+              "recorded playback = live transport, bit for bit (resistance history, broken bonds)",
+              "mean %.1f kN, max %.1f kN, %d bonds broken" % (live["mean_ice_resistance_N"] / 1e3,
+                                                            live["max_ice_resistance_N"] / 1e3, live["bonds_broken"]))
+
+unfinished = os.path.join(work, "unfinished")
+os.makedirs(unfinished)
+_, p = run("bad_playback", LIVE + ["--var", "flow_snapshots", unfinished], expect_fail=True)
+testing.check(p.returncode == 2 and "holds no finished fluid run" in p.stderr, "playback of an unfinished run refused",
+              p.stderr.strip()[-300:])
+_, p = run("bad_warmup", ["--var", "fluid_level", "live", "--var", "live_warmup", "5"], expect_fail=True)
+testing.check(p.returncode == 2 and "inside the hull's 10 s speed ramp" in p.stderr, "a warm-up inside the ramp refused",
+              p.stderr.strip()[-300:])
+print("live flow, smoke case (run_time 3 s): mean %.1f kN, max %.1f kN, %d bonds broken" % (
+    live["mean_ice_resistance_N"] / 1e3, live["max_ice_resistance_N"] / 1e3, live["bonds_broken"]))
+testing.finish()
