@@ -10,6 +10,7 @@ clock reaches it. Checks:
    surface from alpha is the calm level there) and drift less than 0.05 V x 3 s;
  - recorded playback (--var flow_snapshots, the first run's folder, no fluid run) gives the same
    ice result as the live transport, bit for bit (resistance history and broken bonds);
+ - the fluid and the DEM on 2 ranks each give the same first-contact peak within 0.1 %;
  - the runner refuses playback of a folder without a finished fluid run, and a warm-up inside
    the speed ramp.
 Usage: test_ship_live.py REPO_ROOT WORK_DIR"""
@@ -32,10 +33,10 @@ LIVE = ["--var", "fluid_level", "live", "--var", "live_warmup", repr(LIVE_WARMUP
 shutil.rmtree(work, ignore_errors=True)
 
 
-def run(name, extra, expect_fail=False):
+def run(name, extra, expect_fail=False, np_=1):
     folder = os.path.join(work, name)
     ship_run.copy_case("ship_smoke", folder)
-    p = subprocess.run(RUNNER + [folder, "--np", "1", "--no-setup"] + extra, capture_output=True, text=True,
+    p = subprocess.run(RUNNER + [folder, "--np", str(np_), "--no-setup"] + extra, capture_output=True, text=True,
                        errors="replace")
     print(p.stdout[-2500:], p.stderr[-2000:])
     if expect_fail:
@@ -117,6 +118,17 @@ testing.check(history(play_dir) == history(live_dir),
               "recorded playback = live transport, bit for bit (resistance history, broken bonds)",
               "mean %.1f kN, max %.1f kN, %d bonds broken" % (live["mean_ice_resistance_N"] / 1e3,
                                                             live["max_ice_resistance_N"] / 1e3, live["bonds_broken"]))
+
+# any rank counts on either side: the fluid on 2 ranks (its snapshots equal the serial ones to
+# ~1e-4 of their scales, cfd.coupling_grid.live_snapshots), the DEM on 2; the first-contact peak,
+# which the still-water ensemble reproduces to 0.006 % (tests/cases/reference/ship_smoke.json),
+# within 0.1 % (the frozen level's bound for a changed fluid step)
+np2_dir, _, np2 = run("np2", LIVE + ["--var", "fluid_ranks", "2"], np_=2)
+peak = abs(np2["max_ice_resistance_N"] - live["max_ice_resistance_N"]) / live["max_ice_resistance_N"]
+testing.check(peak < 1e-3, "fluid and DEM on 2 ranks each: the first-contact peak within 0.1 % of 1 + 1 ranks",
+              "%.4f %% (%.1f -> %.1f kN); mean %.1f -> %.1f kN" % (
+                  100 * peak, live["max_ice_resistance_N"] / 1e3, np2["max_ice_resistance_N"] / 1e3,
+                  live["mean_ice_resistance_N"] / 1e3, np2["mean_ice_resistance_N"] / 1e3))
 
 unfinished = os.path.join(work, "unfinished")
 os.makedirs(unfinished)
