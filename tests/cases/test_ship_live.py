@@ -11,6 +11,7 @@ clock reaches it. Checks:
  - recorded playback (--var flow_snapshots, the first run's folder, no fluid run) gives the same
    ice result as the live transport, bit for bit (resistance history and broken bonds);
  - the fluid and the DEM on 2 ranks each give the same first-contact peak within 0.1 %;
+ - a fluid run killed mid-way stops the DEM with the fluid's message (couplingGrid/failed);
  - the runner refuses playback of a folder without a finished fluid run, and a warm-up inside
    the speed ramp.
 Usage: test_ship_live.py REPO_ROOT WORK_DIR"""
@@ -19,8 +20,10 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -45,6 +48,20 @@ def run(name, extra, expect_fail=False, np_=1):
         testing.fail("%s did not run (exit %d)" % (name, p.returncode))
     with open(os.path.join(folder, "DEM", "post", "summary.json")) as f:
         return folder, p.stdout, json.load(f)
+
+
+def kill_solver(cfd):
+    """Kills the iceInterFoam running in the case cfd (only that one: other tests may run theirs)."""
+    killed = 0
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if open("/proc/%s/comm" % pid).read().strip() == "iceInterFoam" and \
+                    os.path.realpath(os.readlink("/proc/%s/cwd" % pid)) == os.path.realpath(cfd):
+                os.kill(int(pid), signal.SIGKILL)
+                killed += 1
+        except OSError:
+            pass
+    return killed
 
 
 def history(folder):
@@ -129,6 +146,26 @@ testing.check(peak < 1e-3, "fluid and DEM on 2 ranks each: the first-contact pea
               "%.4f %% (%.1f -> %.1f kN); mean %.1f -> %.1f kN" % (
                   100 * peak, live["max_ice_resistance_N"] / 1e3, np2["max_ice_resistance_N"] / 1e3,
                   live["mean_ice_resistance_N"] / 1e3, np2["mean_ice_resistance_N"] / 1e3))
+
+# a fluid run that dies mid-way: iceInterFoam killed once it has written a few snapshots; the
+# launcher writes couplingGrid/failed, the DEM stops with its text, the run is recorded as failed
+dying = os.path.join(work, "dying")
+ship_run.copy_case("ship_smoke", dying)
+proc = subprocess.Popen(RUNNER + [dying, "--np", "1", "--no-setup"] + LIVE, stdout=subprocess.PIPE,
+                        stderr=subprocess.PIPE, text=True, errors="replace")
+third = os.path.join(ship_run.live_fluid.snapshot_dir(dying), "snapshot_000003.bin")
+deadline = time.time() + 600
+while not os.path.exists(third) and proc.poll() is None and time.time() < deadline:
+    time.sleep(0.2)
+killed = kill_solver(os.path.join(dying, ship_run.live_fluid.FOLDER))
+out, err = proc.communicate(timeout=600)
+with open(os.path.join(dying, "DEM", "post", "run.json")) as f:
+    status = json.load(f)["status"]
+dem_log = open(os.path.join(dying, "DEM", "log.liggghts"), errors="replace").read()
+testing.check(killed == 1 and proc.returncode != 0 and status == "failed" and "the fluid run failed before snapshot" in dem_log
+              and "transient VOF exited with status" in dem_log,
+              "a fluid run killed mid-way stops the DEM with the fluid's message; the run is recorded as failed",
+              "".join([l[:200] for l in dem_log.splitlines() if "fluid run failed" in l][:1]) or err[-400:])
 
 unfinished = os.path.join(work, "unfinished")
 os.makedirs(unfinished)
