@@ -7,8 +7,11 @@ history, CFD_live/postProcessing/forces, on the DEM's clock; still water has non
 Ice resistance drawn as its 1 s running mean with the mean over the averaging window;
 the published values of Ni et al. (2020) as lines. With --page PAGE it also writes a table
 of the runs (means, maxima, broken bonds, DEM wall time) into the script's section there.
+With a frozen and a live run among them it also tabulates the surge velocity the ice meets at
+both levels (ahead of the stem and alongside, 1-4 m deep).
 Usage: plot_fluid_levels.py --run LABEL CASE_DIR [--run LABEL CASE_DIR ...] --out FIGURE.png [--page PAGE]"""
 import argparse
+import glob
 import json
 import os
 
@@ -17,7 +20,38 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from icefoam import liggghts, live_fluid, reference, report
+from icefoam import flow_grid, liggghts, live_fluid, reference, report
+
+
+FLOW_REGIONS = (("ahead of the stem, 2-30 m", 2.0, 30.0), ("alongside the hull", -110.0, 0.0))   # ship-frame x (m)
+FLOW_DEPTHS = (1.0, 2.0, 4.0)   # m below the calm surface
+FLOW_BREADTH = 24.0             # m from the centre plane: the paper case's damage stays within it
+
+
+def flow_comparison(frozen_case, live_case):
+    """Markdown: the surge velocity the ice meets at the frozen and the live level, means over
+    FLOW_REGIONS x |y| <= FLOW_BREADTH at FLOW_DEPTHS, in units of V, from the frozen run's
+    DEM/flow_grid.dat and the live run's first, middle and last snapshot."""
+    frozen = flow_grid.read(os.path.join(frozen_case, "DEM", "flow_grid.dat"))
+    with open(os.path.join(live_case, "DEM", "post", "run.json")) as f:
+        folder = json.load(f)["flow_snapshot_dir"]
+    paths = sorted(glob.glob(os.path.join(folder, "snapshot_*.bin")))
+    snaps = [flow_grid.read_snapshot(p) for p in (paths[0], paths[len(paths) // 2], paths[-1])]
+    V = frozen["speed"]
+
+    def mean_ux(grid, depth, x0, x1):
+        x, y, z = flow_grid.node_coordinates(grid)
+        k = int(np.argmin(np.abs(z + depth)))
+        block = grid["values"][k][np.ix_(y <= FLOW_BREADTH, (x >= x0) & (x <= x1))][..., 0]
+        return np.nanmean(block) / V
+
+    rows = ["| region | depth (m) | frozen u_x / V | live u_x / V at t = %s s |" % ", ".join(
+        "%.1f" % g["time"] for g in snaps), "|---|---|---|---|"]
+    for name, x0, x1 in FLOW_REGIONS:
+        for depth in FLOW_DEPTHS:
+            rows.append("| %s | %g | %.3f | %s |" % (name, depth, mean_ux(frozen, depth, x0, x1),
+                                                     ", ".join("%.3f" % mean_ux(g, depth, x0, x1) for g in snaps)))
+    return "\n".join(rows)
 
 
 def main():
@@ -82,6 +116,12 @@ def main():
     fig.savefig(a.out, dpi=120)
     print("plot_fluid_levels: wrote %s" % a.out)
     table = "\n".join(rows)
+    levels = {json.load(open(os.path.join(case, "DEM", "post", "run.json")))["parameters"].get("fluid_level", "still"):
+              case for _, case in a.run}
+    if "frozen" in levels and "live" in levels:
+        table += ("\n\nThe water the ice meets (mean surge velocity over |y| <= %g m, the frozen run's grid and the "
+                  "live run's first, middle and last snapshot):\n\n" % FLOW_BREADTH
+                  + flow_comparison(levels["frozen"], levels["live"]))
     print(table)
     if a.page:
         report.write_section(a.page, "plot_fluid_levels.py", "![fluid levels](%s)\n\n%s" % (

@@ -118,6 +118,8 @@ VARIABLES = {
     "live_warmup": V("s", "live: fluid time before the DEM's t = 0; auto: the 10 s speed ramp plus one ship length "
                      "at full speed", lo=0, hi=1e4, open_lo=True, auto=True, group="model"),
     "fluid_ranks": V("", "live: MPI ranks of the fluid run (beside the DEM's)", "integer", 1, 1024, group="model"),
+    "flow_max_dt": V("s", "live: the fluid's largest time step, which is the coupling interval; auto: run_hull.py's "
+                     "0.4 sqrt(h/g)", lo=0, hi=10, open_lo=True, auto=True, group="model"),
     "rho_water": V("kg/m^3", "water density", lo=500, hi=2000, group="materials"),
     "gravity": V("m/s^2", "gravitational acceleration", lo=0, hi=100, open_lo=True, group="materials"),
     "rho_ice": V("kg/m^3", "ice particle density (below the water's)", lo=100, hi=2000, group="materials"),

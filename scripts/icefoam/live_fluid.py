@@ -36,7 +36,7 @@ def snapshot_dir(case_dir):
 class LiveFluid:
     """The fluid's steps in a background thread; stop() ends it (every process of a step)."""
 
-    def __init__(self, case_dir, hull_stl, speed_kn, cell_size, warmup, run_time, ranks, log_dir):
+    def __init__(self, case_dir, hull_stl, speed_kn, cell_size, warmup, run_time, ranks, log_dir, max_dt=None):
         cfd = os.path.join(os.path.abspath(case_dir), FOLDER)
         self.snapshots = os.path.join(cfd, SNAPSHOTS)
         py = [paths.PYTHON]
@@ -46,7 +46,8 @@ class LiveFluid:
              os.path.join(log_dir, "log.fluid_mesh")),
             ("transient VOF", py + [os.path.join(paths.SCRIPTS, "run_hull.py"), "--case", cfd, "--speed-kn",
                                     str(speed_kn), "--ramp", repr(RAMP), "--end", repr(warmup + run_time + END_MARGIN),
-                                    "--coupling-grid", repr(warmup), "--np", str(ranks), "--no-reconstruct"],
+                                    "--coupling-grid", repr(warmup), "--np", str(ranks), "--no-reconstruct"]
+             + (["--max-dt", repr(max_dt)] if max_dt else []),
              os.path.join(log_dir, "log.fluid_run"))]
         self.proc = None
         self.stopped = False

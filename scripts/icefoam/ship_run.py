@@ -43,6 +43,7 @@ def _model_defaults():
     found["flow_cell_size"] = ("2", "scripts/icefoam/ship_run.py")   # h of the CFD mesh (hull_cfd_grid_study)
     found["live_warmup"] = ("auto", "scripts/icefoam/ship_run.py")
     found["fluid_ranks"] = ("1", "scripts/icefoam/ship_run.py")      # the DEM, far dearer, gets the rest
+    found["flow_max_dt"] = ("auto", "scripts/icefoam/ship_run.py")
     return found
 
 
@@ -295,7 +296,8 @@ def start_fluid(dem, params, values, hull):
     if warmup == "auto":
         warmup = live_fluid.default_warmup(speed, hull["length"])
     fluid = live_fluid.LiveFluid(os.path.dirname(dem), os.path.join(dem, "hull.stl"), params["speed_kn"],
-                                 values["flow_cell_size"], warmup, values["run_time"], values["fluid_ranks"], dem)
+                                 values["flow_cell_size"], warmup, values["run_time"], values["fluid_ranks"], dem,
+                                 None if values["flow_max_dt"] == "auto" else values["flow_max_dt"])
     fluid.start()
     say("flow: transient VOF (h = %g m, %d rank(s)) started beside the DEM in %s; %.1f s of fluid time before "
         "the DEM's t = 0; logs DEM/log.fluid_mesh, DEM/log.fluid_run" % (
