@@ -82,6 +82,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   drag_coefficient(cpl::kDefaultDragCoefficient), rotational_damping(0.0), update_every(1),
   hold(HOLD_FORCES), hold_checked(false), grid(NULL), live_k(-1), live_next(NAN), live_next_known(false),
   live_ended(false), live_wait(3600.0), live_first(-1), live_face_speed(0.0), live_face_time(NAN),
+  live_waited(0.0), live_reading(0.0), live_run_start(0.0),
   store(NULL), nmax_store(0), vector_step(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -228,7 +229,11 @@ void FixFluidForce::setup(int)
 {
   check_gravity();
   if (!hold_checked) check_hold();
-  if (!live_dir.empty()) advance_live(true);
+  if (!live_dir.empty()) {
+    live_waited = live_reading = 0.0;
+    live_run_start = MPI_Wtime();
+    advance_live(true);
+  }
   if (grid) check_grid();
   sample_field();
   evaluate_and_apply();
@@ -294,8 +299,11 @@ cpl::SnapshotState FixFluidForce::wait_for_snapshot(long k, std::string *marker)
   double next_note = 60.0;
   for (;;) {
     const cpl::SnapshotState state = cpl::snapshotState(live_dir, k, marker);
-    if (state != cpl::SnapshotState::Pending) return state;
     const double waited = MPI_Wtime() - start;
+    if (state != cpl::SnapshotState::Pending) {
+      live_waited += waited;
+      return state;
+    }
     if (waited > live_wait) {
       char msg[600];
       snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: no snapshot %ld and no done or failed marker "
@@ -346,12 +354,14 @@ bool FixFluidForce::advance_live(bool starting)
       }
       live_ended = state == cpl::SnapshotState::Done;
       if (!live_ended) {
+        const double start = MPI_Wtime();
         try {
           live_next = cpl::GridField::snapshotTime(cpl::snapshotPath(live_dir, k + 1));
         } catch (const std::exception &e) {
           error->one(FLERR, (std::string("Fix fluid/force: ") + e.what()).c_str());
         }
         live_next_known = true;
+        live_reading += MPI_Wtime() - start;
       }
     }
     if (live_ended || t < live_next - tol) break;
@@ -366,11 +376,13 @@ bool FixFluidForce::advance_live(bool starting)
   }
   const bool loaded = k != live_k;
   if (loaded) {
+    const double start = MPI_Wtime();
     try {
       grid->load(cpl::snapshotPath(live_dir, k));
     } catch (const std::exception &e) {
       error->one(FLERR, (std::string("Fix fluid/force: ") + e.what()).c_str());
     }
+    live_reading += MPI_Wtime() - start;
     live_k = k;
     if (starting) live_first = k;
     const double face = grid->faceSpeed();
@@ -391,10 +403,11 @@ bool FixFluidForce::advance_live(bool starting)
 void FixFluidForce::post_run()
 {
   if (live_dir.empty() || comm->me != 0) return;
-  char msg[400];
+  char msg[600];
   snprintf(msg, sizeof(msg), "Fix fluid/force: live_flow %s: snapshots %ld to %ld used (t = %g s now); largest flow "
-           "speed on the grid's front and side faces %.3g m/s (snapshot at t = %g s)\n", live_dir.c_str(), live_first,
-           live_k, grid->time(), live_face_speed, live_face_time);
+           "speed on the grid's front and side faces %.3g m/s (snapshot at t = %g s); of this run's %.1f s on rank 0, "
+           "%.2f s reading snapshots, %.2f s waiting for the fluid\n", live_dir.c_str(), live_first, live_k,
+           grid->time(), live_face_speed, live_face_time, MPI_Wtime() - live_run_start, live_reading, live_waited);
   if (screen) fputs(msg, screen);
   if (logfile) fputs(msg, logfile);
 }

@@ -62,6 +62,8 @@ class FixFluidForce : public Fix {
   double live_wait;          // s to wait for a snapshot before giving up
   long live_first;           // the first snapshot this run used
   double live_face_speed, live_face_time;  // largest face speed of the snapshots used, and when
+  double live_waited, live_reading;        // s this run spent waiting for and reading snapshots (rank 0's)
+  double live_run_start;                   // MPI_Wtime at this run's setup
 
   double **store;            // per-atom loads and fluid samples
   int nmax_store;

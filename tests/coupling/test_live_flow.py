@@ -25,6 +25,7 @@ Usage: test_live_flow.py BINARY WORKDIR"""
 import math
 import os
 import random
+import re
 import shutil
 import sys
 import threading
@@ -154,11 +155,12 @@ testing.check(err < 1e-6 and len(t) == RUN_STEPS,
 # transport: live (written while the DEM runs) = playback, bit for bit; 2 ranks = 1 rank
 live = os.path.join(WORK, "live")
 os.makedirs(os.path.join(live, "snap"))
-track_live = run(live, writer=lambda: write_all(os.path.join(live, "snap"), delay=0.05))
-testing.check(np.array_equal(track_live, track),
+track_live = run(live, writer=lambda: write_all(os.path.join(live, "snap"), delay=0.2))
+waited = [float(m) for m in re.findall(r"([0-9.]+) s waiting for the fluid", open(os.path.join(live, "log.test")).read())]
+testing.check(np.array_equal(track_live, track) and waited and max(waited) > 0.5,
               "live transport (snapshots renamed into place while the DEM waits) = recorded playback, bit for bit",
-              "%d steps; the free sphere moved %.2e m along x and heaved %.3f m" % (
-                  len(t), track[-1, 2] - track[0, 2], np.ptp(track[:, 4])))
+              "%d steps; the free sphere moved %.2e m along x and heaved %.3f m; the DEM waited %s s for the "
+              "writer" % (len(t), track[-1, 2] - track[0, 2], np.ptp(track[:, 4]), waited))
 ranks = os.path.join(WORK, "np2")
 write_all(os.path.join(ranks, "snap"))
 track2 = run(ranks, nprocs=2)
