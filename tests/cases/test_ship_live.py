@@ -12,8 +12,8 @@ clock reaches it. Checks:
    ice result as the live transport, bit for bit (resistance history and broken bonds);
  - the fluid and the DEM on 2 ranks each give the same first-contact peak within 0.1 %;
  - a fluid run killed mid-way stops the DEM with the fluid's message (couplingGrid/failed);
- - the runner refuses playback of a folder without a finished fluid run, and a warm-up inside
-   the speed ramp.
+ - the runner refuses playback of a folder without a finished fluid run or of one made around
+   another hull, and a warm-up inside the speed ramp.
 Usage: test_ship_live.py REPO_ROOT WORK_DIR"""
 import glob
 import json
@@ -172,6 +172,9 @@ os.makedirs(unfinished)
 _, p = run("bad_playback", LIVE + ["--var", "flow_snapshots", unfinished], expect_fail=True)
 testing.check(p.returncode == 2 and "holds no finished fluid run" in p.stderr, "playback of an unfinished run refused",
               p.stderr.strip()[-300:])
+_, p = run("other_hull", LIVE + ["--var", "flow_snapshots", snapshots, "--var", "hull_length", "110"], expect_fail=True)
+testing.check(p.returncode == 2 and "was made around another hull" in p.stderr,
+              "playback of snapshots made around another hull refused", p.stderr.strip()[-300:])
 _, p = run("bad_warmup", ["--var", "fluid_level", "live", "--var", "live_warmup", "5"], expect_fail=True)
 testing.check(p.returncode == 2 and "inside the hull's 10 s speed ramp" in p.stderr, "a warm-up inside the ramp refused",
               p.stderr.strip()[-300:])
