@@ -277,7 +277,7 @@ def check_given_flow(params, values):
         header = flow_grid.read_header(given) if name == "flow_grid" else flow_grid.read_snapshot(first_snapshot(given))
         flow_grid.check_matches(header, given, case.ship_speed(params), os.path.join(aside, "hull.stl"))
     except (flow_grid.FlowGridError, OSError) as e:
-        raise CaseError("%s (--var): %s" % (name, e))
+        raise CaseError("%s (--var): %s" % (name, str(e).replace(os.path.join(aside, "hull.stl"), "hull")))
     finally:
         shutil.rmtree(aside)
 
