@@ -154,9 +154,10 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       field.reset(grid);
     } else if (style == 2) {
       live_dir = arg[4];
-      if (wait_for_snapshot(0, NULL) != cpl::SnapshotState::Ready) {
+      std::string marker;
+      if (wait_for_snapshot(0, &marker) != cpl::SnapshotState::Ready) {
         std::string msg = std::string("Fix fluid/force: live_flow ") + live_dir + ": the fluid run ended without "
-          "writing snapshot_000000.bin (see its log; system/couplingGrid's writeFrom)";
+          "writing snapshot_000000.bin (system/couplingGrid's writeFrom): " + marker;
         error->all(FLERR, msg.c_str());
       }
       grid = new cpl::GridField(cpl::snapshotPath(live_dir, 0), stem0, ship_speed, density, gravity);

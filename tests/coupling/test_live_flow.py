@@ -201,6 +201,13 @@ out = liggghts.run(BINARY, 'read_restart %s\nprint "restored $(atoms) atoms at s
                    workdir=err_dir)[1] if last else ""
 testing.check(last is not None and "restored 2 atoms at step %s" % last.split(".")[1] in out,
               "after the failure the DEM's last restart file reads back", "%s of %s" % (last, sorted(restarts)))
+def failed_at_once(d):
+    with open(os.path.join(d, "failed"), "w") as f:
+        f.write("the fluid's mesh exited with status 2\n")
+
+
+refused("a fluid run that failed before its first snapshot", "ended without writing snapshot_000000.bin "
+        "(system/couplingGrid's writeFrom): the fluid's mesh exited with status 2", failed_at_once)
 refused("a fluid run that ended before the DEM", "the fluid run ended at t = ",
         lambda d: write_all(d, count=12))
 refused("a first snapshot after the DEM's start", "its first snapshot is at t = 0.05 s",
