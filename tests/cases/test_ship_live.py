@@ -6,8 +6,9 @@ clock reaches it. Checks:
  - the run completes, the fluid with it, and writes the same output files as the other levels;
  - every particle lies over the coupling grid at the start; the fix reports the snapshots used;
  - far from the hull (40-48 m ahead of the stem, where the double body's flow is below 1 % of
-   V), free spheres in the recorded snapshots keep their hydrostatic draft within 2 % (the
-   surface from alpha is the calm level there) and drift less than 0.05 V x 3 s;
+   V), free spheres in the recorded snapshots keep their hydrostatic draft below the local
+   surface (from alpha; it sets down by a few cm there in the transient) within 2 % and drift
+   less than 0.05 V x 3 s;
  - recorded playback (--var flow_snapshots, the first run's folder, no fluid run) gives the same
    ice result as the live transport, bit for bit (resistance history and broken bonds);
  - the fluid and the DEM on 2 ranks each give the same first-contact peak within 0.1 %;
