@@ -11,7 +11,6 @@ With a frozen and a live run among them it also tabulates the surge velocity the
 both levels (ahead of the stem and alongside, 1-4 m deep).
 Usage: plot_fluid_levels.py --run LABEL CASE_DIR [--run LABEL CASE_DIR ...] --out FIGURE.png [--page PAGE]"""
 import argparse
-import glob
 import json
 import os
 
@@ -35,7 +34,7 @@ def flow_comparison(frozen_case, live_case):
     frozen = flow_grid.read(os.path.join(frozen_case, "DEM", "flow_grid.dat"))
     with open(os.path.join(live_case, "DEM", "post", "run.json")) as f:
         folder = json.load(f)["flow_snapshot_dir"]
-    paths = sorted(glob.glob(os.path.join(folder, "snapshot_*.bin")))
+    paths = flow_grid.snapshot_paths(folder)
     snaps = [flow_grid.read_snapshot(p) for p in (paths[0], paths[len(paths) // 2], paths[-1])]
     V = frozen["speed"]
 
@@ -82,9 +81,7 @@ def main():
         R = json.load(open(cfd))["R"] if level == "frozen" and os.path.isfile(cfd) else None
         record = json.load(open(os.path.join(post, "run.json")))
         if level == "live" and "live_warmup_s" in record:   # the transient on the DEM's clock
-            t_w, R_w = live_fluid.water_resistance(case, record["live_warmup_s"])
-            window = (t_w >= lo) & (t_w <= hi)
-            R = float(np.mean(R_w[window])) if window.any() else None
+            t_w, R_w, R = live_fluid.water_resistance(case, record["live_warmup_s"], (lo, hi))
             ax_w.plot(t_w, R_w / 1e3, color=line.get_color(), lw=1,
                       label="%s: transient VOF%s" % (label, ", mean %.1f kN" % (R / 1e3) if R else ""))
         log = os.path.join(case, "DEM", "log.liggghts")

@@ -4,8 +4,10 @@ docs/reference/flow_grid.md. This module writes, reads and checks such files; th
 OpenFOAM side that fills one from a double-body solution is icefoam.hull_cfd.sample.
 read_snapshot reads a live snapshot (format version 2, written by iceInterFoam, set up by
 icefoam.hull_cfd.live); column_surface gives its free surface per column."""
+import glob
 import hashlib
 import math
+import os
 
 import numpy as np
 
@@ -87,6 +89,17 @@ def read(path):
 
 
 MAGIC_LIVE = "# icefoam flow grid 2"
+DONE, FAILED = "done", "failed"   # the markers of a fluid run that ended, normally or not
+
+
+def snapshot_path(folder, k):
+    """Snapshot k of a live folder (as coupling::snapshotPath names it)."""
+    return os.path.join(folder, "snapshot_%06d.bin" % k)
+
+
+def snapshot_paths(folder):
+    """The snapshots in a live folder, in the order written."""
+    return sorted(glob.glob(os.path.join(folder, "snapshot_*.bin")))
 COLUMNS_LIVE = COLUMNS + ("alpha",)
 
 

@@ -14,11 +14,10 @@ import signal
 import subprocess
 import threading
 
-from . import paths
-from .hull_cfd import resistance as hull_resistance
+from . import flow_grid, paths
+from .hull_cfd import live as hull_live, resistance as hull_resistance
 
 FOLDER = "CFD_live"      # in the case folder, beside DEM/ (and CFD/, the frozen level's double body)
-SNAPSHOTS = "couplingGrid"
 RAMP = 10.0              # s: the hull's speed ramp from rest (run_hull.py's default, passed explicitly)
 END_MARGIN = 1.0         # s of fluid time past the DEM's run_time: its last step may pass run_time by under a step
 
@@ -30,7 +29,7 @@ def default_warmup(speed, hull_length):
 
 
 def snapshot_dir(case_dir):
-    return os.path.join(os.path.abspath(case_dir), FOLDER, SNAPSHOTS)
+    return os.path.join(os.path.abspath(case_dir), FOLDER, hull_live.DIRECTORY)
 
 
 class LiveFluid:
@@ -38,7 +37,7 @@ class LiveFluid:
 
     def __init__(self, case_dir, hull_stl, speed_kn, cell_size, warmup, run_time, ranks, log_dir, max_dt=None):
         cfd = os.path.join(os.path.abspath(case_dir), FOLDER)
-        self.snapshots = os.path.join(cfd, SNAPSHOTS)
+        self.snapshots = snapshot_dir(case_dir)
         py = [paths.PYTHON]
         self.steps = [
             ("mesh (h = %g m)" % cell_size, py + [os.path.join(paths.SCRIPTS, "mesh_hull.py"), "--stl", hull_stl,
@@ -76,7 +75,7 @@ class LiveFluid:
         with open(log, errors="replace") as f:
             tail = "".join(f.readlines()[-15:])
         os.makedirs(self.snapshots, exist_ok=True)
-        with open(os.path.join(self.snapshots, "failed"), "w") as f:
+        with open(os.path.join(self.snapshots, flow_grid.FAILED), "w") as f:
             f.write("the fluid's %s exited with status %d (log %s); its last lines:\n%s" % (name, rc, log, tail))
 
     def stop(self):
@@ -94,10 +93,13 @@ class LiveFluid:
         return self.status
 
 
-def water_resistance(case_dir, warmup):
-    """The transient's water resistance history on the DEM's clock (t = fluid time - warmup):
-    (t, R) from t = 0 on; R for the whole ship (icefoam.hull_cfd.resistance)."""
+def water_resistance(case_dir, warmup, window):
+    """The transient's water resistance on the DEM's clock (t = fluid time - warmup): (t, R)
+    from t = 0 on, R for the whole ship (icefoam.hull_cfd.resistance), and its mean over the
+    window (lo, hi) of DEM time (None if no sample falls in it)."""
     water = hull_resistance.resistance(os.path.join(case_dir, FOLDER))
     t = water["t"] - warmup
     keep = t >= 0
-    return t[keep], water["R"][keep]
+    t, R = t[keep], water["R"][keep]
+    inside = (t >= window[0]) & (t <= window[1])
+    return t, R, float(R[inside].mean()) if inside.any() else None

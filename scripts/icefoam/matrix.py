@@ -171,9 +171,7 @@ def read_member(folder):
     cfd = os.path.join(folder, "CFD", "runInfo.json")
     water = json.load(open(cfd))["R"] if os.path.isfile(cfd) else None   # the double body (frozen)
     if "live_warmup_s" in r:   # the transient's mean over the ice's averaging window
-        t, R = live_fluid.water_resistance(folder, r["live_warmup_s"])
-        window = (t >= s["t_bow_in_s"]) & (t <= s["t_far_edge_s"])
-        water = float(np.mean(R[window])) if window.any() else None
+        water = live_fluid.water_resistance(folder, r["live_warmup_s"], (s["t_bow_in_s"], s["t_far_edge_s"]))[2]
     dumps = s.get("crack_sequence", {}).get("dumps", [])
     return {"mean_ice_resistance_N": s["mean_ice_resistance_N"], "water_resistance_N": water,
             "max_ice_resistance_N": s["max_ice_resistance_N"],

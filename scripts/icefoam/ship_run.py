@@ -163,7 +163,7 @@ def check_consistency(values, where):
         errors.append("flow_snapshots = %s (%s) is the live level's, but fluid_level = %s (%s): give fluid_level "
                       "live, or no flow_snapshots" % (v["flow_snapshots"], where["flow_snapshots"], v["fluid_level"],
                                                       where["fluid_level"]))
-    elif "flow_snapshots" in v and not os.path.isfile(os.path.join(v["flow_snapshots"], "done")):
+    elif "flow_snapshots" in v and not os.path.isfile(os.path.join(v["flow_snapshots"], flow_grid.DONE)):
         errors.append("flow_snapshots = %s (%s) holds no finished fluid run (no 'done' file in it)"
                       % (v["flow_snapshots"], where["flow_snapshots"]))
     if v["live_warmup"] != "auto" and v["live_warmup"] < live_fluid.RAMP:
@@ -260,10 +260,6 @@ def make_flow(dem, params, values, np_):
     params["flow_grid"] = "flow_grid.dat"
 
 
-def first_snapshot(folder):
-    return os.path.join(folder, "snapshot_000000.bin")
-
-
 def check_given_flow(params, values):
     """A flow_grid or flow_snapshots given by the user must have been made at this speed around
     this case's hull: checked on the hull made aside, before anything of an earlier run is touched."""
@@ -274,7 +270,7 @@ def check_given_flow(params, values):
     try:
         make_hull(aside, params, values)
         given = values[name]
-        header = flow_grid.read_header(given) if name == "flow_grid" else flow_grid.read_snapshot(first_snapshot(given))
+        header = flow_grid.read_header(given) if name == "flow_grid" else flow_grid.read_snapshot(flow_grid.snapshot_path(given, 0))
         flow_grid.check_matches(header, given, case.ship_speed(params), os.path.join(aside, "hull.stl"))
     except (flow_grid.FlowGridError, OSError) as e:
         raise CaseError("%s (--var): %s" % (name, str(e).replace(os.path.join(aside, "hull.stl"), "hull")))
@@ -586,7 +582,8 @@ def run(case_dir, np_=2, overrides=(), post_only=False, force=False, resume=Fals
         if not steps:
             raise CaseError("%s: no whole restart file to resume from: run again with --force" % dem)
         params = record["parameters"]
-        if "flow_snapshot_dir" in record and not os.path.isfile(os.path.join(record["flow_snapshot_dir"], "done")):
+        if "flow_snapshot_dir" in record and \
+                not os.path.isfile(os.path.join(record["flow_snapshot_dir"], flow_grid.DONE)):
             raise CaseError("%s: the live fluid run stopped with the DEM (no 'done' in %s); a resumed DEM would wait "
                             "for snapshots nobody writes: run again with --force" % (dem, record["flow_snapshot_dir"]))
         resume_step, dt = steps[-1], float(params["dt"])

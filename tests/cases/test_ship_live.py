@@ -16,7 +16,6 @@ clock reaches it. Checks:
  - the runner refuses playback of a folder without a finished fluid run or of one made around
    another hull, and a warm-up inside the speed ramp.
 Usage: test_ship_live.py REPO_ROOT WORK_DIR"""
-import glob
 import json
 import os
 import re
@@ -111,7 +110,7 @@ liggghts.run(paths.LIGGGHTS_ICE, script, workdir=far)
 start, end = (np.loadtxt(os.path.join(far, n), skiprows=9, ndmin=2) for n in ("start.txt", "end.txt"))
 start, end = start[np.argsort(start[:, 0])], end[np.argsort(end[:, 0])]
 # the surface the spheres float on at the end: the snapshot that holds at t = 3 s, bilinear per column
-held = max((flow_grid.read_snapshot(p) for p in glob.glob(os.path.join(snapshots, "snapshot_*.bin"))),
+held = max((flow_grid.read_snapshot(p) for p in flow_grid.snapshot_paths(snapshots)),
            key=lambda g: g["time"] if g["time"] <= 3.0 else -1e9)
 eta_columns = flow_grid.column_surface(held)
 fx = (end[:, 1] - V * 3.0 - held["origin"][0]) / held["spacing"][0]
@@ -154,7 +153,7 @@ dying = os.path.join(work, "dying")
 ship_run.copy_case("ship_smoke", dying)
 proc = subprocess.Popen(RUNNER + [dying, "--np", "1", "--no-setup"] + LIVE, stdout=subprocess.PIPE,
                         stderr=subprocess.PIPE, text=True, errors="replace")
-third = os.path.join(ship_run.live_fluid.snapshot_dir(dying), "snapshot_000003.bin")
+third = flow_grid.snapshot_path(ship_run.live_fluid.snapshot_dir(dying), 3)
 deadline = time.time() + 600
 while not os.path.exists(third) and proc.poll() is None and time.time() < deadline:
     time.sleep(0.2)

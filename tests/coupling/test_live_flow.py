@@ -33,7 +33,7 @@ import time
 
 import numpy as np
 
-from icefoam import liggghts, testing
+from icefoam import flow_grid, liggghts, testing
 
 R, RHO_I, RHO_W, G, CD, DT = 0.375, 900.0, 1025.0, 9.81, 0.5, 2e-3
 STEM0, V = -5.0, 2.0
@@ -70,7 +70,7 @@ def snapshot_bytes(k, t, speed=V):
 
 def write_snapshot(directory, k, t, speed=V):
     """As the fluid's master does: to a .tmp name, then renamed into place."""
-    path = os.path.join(directory, "snapshot_%06d.bin" % k)
+    path = flow_grid.snapshot_path(directory, k)
     with open(path + ".tmp", "wb") as f:
         f.write(snapshot_bytes(k, t, speed))
     os.rename(path + ".tmp", path)
@@ -85,7 +85,7 @@ def write_all(directory, count=N_SNAPSHOTS, done=True, delay=None):
             time.sleep(rng.uniform(0.0, delay))
         write_snapshot(directory, k, times[k])
     if done:
-        with open(os.path.join(directory, "done"), "w") as f:
+        with open(os.path.join(directory, flow_grid.DONE), "w") as f:
             f.write("snapshots %d last_time %r\n" % (count, times[count - 1]))
 
 
@@ -189,7 +189,7 @@ refused("a DEM step longer than the fluid's", "one DEM step (dt = 0.05 s) passes
 
 def failed_midway(d):
     write_all(d, count=12, done=False)
-    with open(os.path.join(d, "failed"), "w") as f:
+    with open(os.path.join(d, flow_grid.FAILED), "w") as f:
         f.write("iceInterFoam exited with status 1 (log.fluid: FOAM FATAL ERROR)\n")
 
 
@@ -202,7 +202,7 @@ out = liggghts.run(BINARY, 'read_restart %s\nprint "restored $(atoms) atoms at s
 testing.check(last is not None and "restored 2 atoms at step %s" % last.split(".")[1] in out,
               "after the failure the DEM's last restart file reads back", "%s of %s" % (last, sorted(restarts)))
 def failed_at_once(d):
-    with open(os.path.join(d, "failed"), "w") as f:
+    with open(os.path.join(d, flow_grid.FAILED), "w") as f:
         f.write("the fluid's mesh exited with status 2\n")
 
 
