@@ -182,6 +182,7 @@ void GridField::load(const std::string &path)
 
   // nodes: water or not (NaN); version 2 also: air (alpha < WET_ALPHA) holds no water
   values_.assign(6 * static_cast<size_t>(nodes()), NAN);
+  air_.assign(static_cast<size_t>(nodes()), 0);
   for (long node_index = 0; node_index < nodes(); ++node_index) {
     const double *row = &rows[ncol * node_index];
     int nans = 0;
@@ -193,6 +194,7 @@ void GridField::load(const std::string &path)
     for (int c = 0; c < ncol; ++c)
       if (!std::isfinite(row[c])) fail(path, v ? 0 : h.data_line + 1 + node_index, where + "a value is infinite");
     if (v == 0 || row[6] >= WET_ALPHA) std::copy(row, row + 6, values_.begin() + 6 * node_index);
+    else air_[node_index] = 1;
   }
 
   // the free surface per column: version 1 flat; version 2 eta = z_0 + integral of alpha dz
@@ -215,19 +217,10 @@ void GridField::load(const std::string &path)
   }
 }
 
-// Bilinear over the four columns around the ship-frame (x, y), weights renormalised over
-// those with a surface; the calm level 0 outside the grid or with none.
-double GridField::surfaceAt(double x, double y) const
+// Bilinear over the four columns of the grid cell i0 (x, y) at fractions t, weights
+// renormalised over those with a surface; the calm level 0 with none.
+double GridField::surfaceAt(const int *i0, const double *t) const
 {
-  int i0[2];
-  double t[2];
-  const double p[2] = {x, y};
-  for (int a = 0; a < 2; ++a) {
-    const double f = (p[a] - origin_[a]) / spacing_[a];
-    if (!(f >= 0.0 && f <= n_[a] - 1)) return 0.0;
-    i0[a] = std::min(static_cast<int>(f), n_[a] - 2);
-    t[a] = f - i0[a];
-  }
   double acc = 0.0, weight = 0.0;
   for (int c = 0; c < 4; ++c) {
     const int di = c & 1, dj = (c >> 1) & 1;
@@ -251,35 +244,44 @@ FluidSample GridField::sample(const Eigen::Vector3d &x) const
   Eigen::Vector3d p(x.x() - stem_, x.y(), x.z());
   const double sign_y = (mirror_y_ && p.y() < 0.0) ? -1.0 : 1.0;
   p.y() *= sign_y;
-  s.surface_elevation = surfaceAt(p.x(), p.y());
-  const bool in_air = p.z() > s.surface_elevation;
-  const double top = origin_.z() + (n_[2] - 1) * spacing_.z();
-  if (p.z() > top) p.z() = top;  // above the top layer: the water just below the surface
 
   int i0[3];
   double t[3];
+  const double top = origin_.z() + (n_[2] - 1) * spacing_.z();
   for (int a = 0; a < 3; ++a) {
+    if (a == 2) {
+      s.surface_elevation = surfaceAt(i0, t);
+      if (p.z() > top) p.z() = top;  // above the top layer: the water just below the surface
+    }
     const double f = (p[a] - origin_[a]) / spacing_[a];
     if (!(f >= 0.0 && f <= n_[a] - 1)) return s;  // outside the grid: still water
     i0[a] = std::min(static_cast<int>(f), n_[a] - 2);
     t[a] = f - i0[a];
   }
+  const bool in_air = x.z() > s.surface_elevation;
   // trilinear over the wet corners, weights renormalised; a point in the air whose corners
-  // hold no water takes the first layer below with water (the water just below the surface)
+  // are all air takes the first layer below with water (the water just below the surface)
   double acc[6], weight;
   for (;;) {
     weight = 0.0;
+    bool all_air = true;
     for (int k = 0; k < 6; ++k) acc[k] = 0.0;
     for (int c = 0; c < 8; ++c) {
       const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
       const double w = (di ? t[0] : 1 - t[0]) * (dj ? t[1] : 1 - t[1]) * (dk ? t[2] : 1 - t[2]);
-      const double *v = node(i0[0] + di, i0[1] + dj, i0[2] + dk);
-      if (w == 0.0 || std::isnan(v[0])) continue;
+      if (w == 0.0) continue;
+      const size_t n = index(i0[0] + di, i0[1] + dj, i0[2] + dk);
+      const double *v = &values_[6 * n];
+      if (std::isnan(v[0])) {
+        all_air = all_air && air_[n];
+        continue;
+      }
       for (int k = 0; k < 6; ++k) acc[k] += w * v[k];
       weight += w;
     }
     if (weight >= 1e-9) break;
-    if (!in_air || (i0[2] == 0 && t[2] == 0.0)) return s;  // no wet node around the point (the hull): still water
+    // no wet node around the point (the hull, outside the fluid, the bottom reached): still water
+    if (!in_air || !all_air || (i0[2] == 0 && t[2] == 0.0)) return s;
     if (t[2] > 0.0) t[2] = 0.0;  // the cell's lower layer alone (it had no weight at t = 1)
     else --i0[2];
   }

@@ -291,6 +291,12 @@ TEST(GridField, LiveSnapshotAirTakesTheWaterBelow)
   const double x5 = g.origin.x() + 5 * g.spacing.x();
   EXPECT_NEAR(cut.sample(Vec(x5 + 0.5, 0.0, -2.0)).surface_elevation, 0.1 * (x5 + 2.0), 1e-6)
     << "only column i = 6 counts";
+  // a point in the air over a hull that rises through the surface (a NaN column) does not take
+  // the water under the keel: still water
+  auto tall = [](int i, int j, int) { return i == 5 && j == 0; };
+  GridField ship(write_snapshot("tall.snap", g, linear, flat, 0.0, tall), 0.0, V, RHO, G);
+  ship.update(0.0);
+  EXPECT_EQ(ship.sample(Vec(x5, 0.0, 1.5)).velocity.norm(), 0.0);
 }
 
 TEST(GridField, LiveSnapshotErrorsAndLoad)

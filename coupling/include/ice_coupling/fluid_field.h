@@ -111,10 +111,12 @@ class GridField : public FluidField {
   Eigen::Vector3d origin_, spacing_;
   int n_[3] = {0, 0, 0};
   std::vector<double> values_;   // 6 per node: u (3), non-hydrostatic grad p (3); NaN: no water
+  std::vector<unsigned char> air_;  // 1 where a node without water holds air (version 2), 0 else (the hull, outside)
   std::vector<double> surface_;  // free-surface elevation per column (i, j); NaN: none (the hull)
 
-  const double *node(int i, int j, int k) const { return &values_[6 * ((static_cast<size_t>(k) * n_[1] + j) * n_[0] + i)]; }
-  double surfaceAt(double x, double y) const;
+  size_t index(int i, int j, int k) const { return (static_cast<size_t>(k) * n_[1] + j) * n_[0] + i; }
+  const double *node(int i, int j, int k) const { return &values_[6 * index(i, j, k)]; }
+  double surfaceAt(const int *i0, const double *t) const;
 };
 
 // The live level's snapshots in a directory (docs/reference/flow_grid.md, "Live
