@@ -15,18 +15,21 @@
    - a sleeper wakes where the zone variable is nonzero, or where the load of its awake
      neighbours exceeds wake_force. It moves from that step on, from rest, as it slept, with
      the whole load (its bonds and contacts with other sleepers return with the new lists);
-   - an awake atom outside the zone falls asleep when it is slower than rest_speed (and
-     |omega| r too) with a load below wake_force; its velocity and spin are set to zero.
-     (Not a test of its force: the bonds' vibrations at rest have accelerations of tens of
-     m/s^2 at amplitudes of microns.)
+   - an awake atom outside the zone falls asleep when it has been slower than rest_speed
+     (and |omega| r too) with a load below wake_force at every check for rest_for steps; its
+     velocity and spin are set to zero. (Not a test of its force: the bonds' vibrations at
+     rest have accelerations of tens of m/s^2 at amplitudes of microns.) rest_for of one
+     heave period keeps ice that a wave carries from falling asleep at the wave's turning
+     points, where it is momentarily at rest away from its place of rest.
    The lists are rebuilt when atoms have moved half the skin. Every check_every steps the fix
    looks for atoms due to change: one due to wake has the lists rebuilt in the next step;
    atoms due to sleep do so at most once every sleep_every steps (else they wait for the next
    rebuild). A rebuild costs tens of steps (the hull's lists are rebuilt with the atoms'), so
    check_every is best near the natural rebuild interval, and sleep_every longer: ice that
    waves wake again and again then changes at most once in that time.
-   The state is the group masks (and a rebuild due, written to restart files), so a restart
-   file keeps it and any decomposition holds it. */
+   The state is the group masks and each atom's step since it is at rest (migrating with the
+   atom; both and a rebuild due are written to restart files), so a restart file keeps it and
+   any decomposition holds it. */
 
 #include "fix_active_zone.h"
 
@@ -41,6 +44,7 @@
 #include "error.h"
 #include "group.h"
 #include "input.h"
+#include "memory.h"
 #include "neighbor.h"
 #include "update.h"
 #include "variable.h"
@@ -51,7 +55,8 @@ using namespace FixConst;
 namespace {
 
 const char *const USAGE =
-  "fix ID group active/zone AWAKE ASLEEP zone v_name wake_force F rest_speed V check_every N sleep_every M";
+  "fix ID group active/zone AWAKE ASLEEP zone v_name wake_force F rest_speed V rest_for R check_every N "
+  "sleep_every M";
 
 double parse_positive(Error *error, const char *key, const char *val)
 {
@@ -83,12 +88,12 @@ int group_bit(Group *group, Error *error, const char *name)
 /* ---------------------------------------------------------------------- */
 
 FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), zone_var(-1), wake_force(-1.0), rest_speed(-1.0), check_every(0), sleep_every(0),
-  last_sleep_build(-1), woken_by_zone(0.0), woken_by_load(0.0), put_to_sleep(0.0), forced_builds(0.0)
+  Fix(lmp, narg, arg), zone_var(-1), wake_force(-1.0), rest_speed(-1.0), check_every(0), rest_for(0),
+  sleep_every(0), last_sleep_build(-1), rest_since(NULL), woken_by_zone(0.0), woken_by_load(0.0), put_to_sleep(0.0), forced_builds(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "Fix active/zone needs atom_style granular (radius, rmass, omega)");
-  if (narg != 15) {
+  if (narg != 17) {
     char msg[256];
     snprintf(msg, sizeof(msg), "Fix active/zone: wrong number of arguments; usage: %s", USAGE);
     error->all(FLERR, msg);
@@ -105,7 +110,7 @@ FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
       wake_force = parse_positive(error, key, val);
     } else if (!strcmp(key, "rest_speed")) {
       rest_speed = parse_positive(error, key, val);
-    } else if (!strcmp(key, "check_every") || !strcmp(key, "sleep_every")) {
+    } else if (!strcmp(key, "check_every") || !strcmp(key, "rest_for") || !strcmp(key, "sleep_every")) {
       const double steps = parse_positive(error, key, val);
       if (steps != static_cast<int>(steps)) {
         char msg[128];
@@ -113,6 +118,7 @@ FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, msg);
       }
       if (!strcmp(key, "check_every")) check_every = static_cast<int>(steps);
+      else if (!strcmp(key, "rest_for")) rest_for = static_cast<int>(steps);
       else sleep_every = static_cast<int>(steps);
     } else {
       char msg[256];
@@ -120,10 +126,11 @@ FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, msg);
     }
   }
-  if (zone_name.empty() || wake_force < 0.0 || rest_speed < 0.0 || check_every == 0 || sleep_every == 0) {
-    char msg[256];
-    snprintf(msg, sizeof(msg), "Fix active/zone: zone, wake_force, rest_speed, check_every and sleep_every are all "
-             "required; usage: %s", USAGE);
+  if (zone_name.empty() || wake_force < 0.0 || rest_speed < 0.0 || rest_for == 0 || check_every == 0 ||
+      sleep_every == 0) {
+    char msg[300];
+    snprintf(msg, sizeof(msg), "Fix active/zone: zone, wake_force, rest_speed, rest_for, check_every and sleep_every "
+             "are all required; usage: %s", USAGE);
     error->all(FLERR, msg);
   }
   // what `neigh_modify exclude group ASLEEP ASLEEP` does: no pairs of two sleepers
@@ -134,10 +141,22 @@ FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
   force_reneighbor = 1;
   next_reneighbor = -1;
   restart_global = 1;
+  restart_peratom = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nlocal; ++i) rest_since[i] = -1.0;
   vector_flag = 1;
   size_vector = 5;
   global_freq = 1;
   extvector = 0;
+}
+
+FixActiveZone::~FixActiveZone()
+{
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(rest_since);
 }
 
 int FixActiveZone::setmask()
@@ -188,7 +207,7 @@ void FixActiveZone::end_of_step()
   const bigint n = update->ntimestep;
   if (n % check_every) return;
   int to_wake, to_sleep;
-  update_states(false, &to_wake, &to_sleep);
+  update_states(false, &to_wake, &to_sleep);  // a check: also counts each atom's time at rest
   const bool sleep_now = to_sleep > 0 && (last_sleep_build < 0 || n + 1 - last_sleep_build >= sleep_every);
   if (to_wake > 0 || sleep_now) {
     next_reneighbor = n + 1;
@@ -198,7 +217,8 @@ void FixActiveZone::end_of_step()
 }
 
 // Finds the atoms due to wake and to fall asleep, as the header says, and, if change, moves
-// them; gives their numbers on all ranks.
+// them (at a rebuild), else counts the time at rest (at a check); gives their numbers on all
+// ranks.
 void FixActiveZone::update_states(bool change, int *to_wake, int *to_sleep)
 {
   const int nlocal = atom->nlocal;
@@ -209,6 +229,7 @@ void FixActiveZone::update_states(bool change, int *to_wake, int *to_sleep)
   double *radius = atom->radius;
   int *mask = atom->mask;
   const double wake2 = wake_force * wake_force, rest2 = rest_speed * rest_speed;
+  const double now = static_cast<double>(update->ntimestep);
   double counts[3] = {0.0, 0.0, 0.0}, all[3];  // woken by the zone, by load, put to sleep
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
@@ -218,14 +239,20 @@ void FixActiveZone::update_states(bool change, int *to_wake, int *to_sleep)
       if (!by_zone && f2 <= wake2) continue;
       counts[by_zone ? 0 : 1] += 1.0;
       if (change) mask[i] = (mask[i] & ~asleep_bit) | awake_bit;
-    } else if (zone[i] == 0.0 && f2 <= wake2) {
+    } else {
       const double speed2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
       const double spin2 = radius[i] * radius[i] * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
                                                     omega[i][2] * omega[i][2]);
-      if (speed2 >= rest2 || spin2 >= rest2) continue;
+      const bool at_rest = zone[i] == 0.0 && f2 <= wake2 && speed2 < rest2 && spin2 < rest2;
+      if (!change) {
+        if (!at_rest) rest_since[i] = -1.0;
+        else if (rest_since[i] < 0.0) rest_since[i] = now;
+      }
+      if (!at_rest || rest_since[i] < 0.0 || now - rest_since[i] < rest_for) continue;
       counts[2] += 1.0;
       if (!change) continue;
       mask[i] = (mask[i] & ~awake_bit) | asleep_bit;
+      rest_since[i] = -1.0;
       for (int d = 0; d < 3; ++d) v[i][d] = omega[i][d] = 0.0;
     }
   }
@@ -237,6 +264,65 @@ void FixActiveZone::update_states(bool change, int *to_wake, int *to_sleep)
   }
   if (to_wake) *to_wake = static_cast<int>(all[0] + all[1]);
   if (to_sleep) *to_sleep = static_cast<int>(all[2]);
+}
+
+/* ---- per-atom step since rest: grow, copy, migrate, restart ------------ */
+
+void FixActiveZone::grow_arrays(int nmax)
+{
+  memory->grow(rest_since, nmax, "active/zone:rest_since");
+}
+
+void FixActiveZone::copy_arrays(int i, int j, int)
+{
+  rest_since[j] = rest_since[i];
+}
+
+void FixActiveZone::set_arrays(int i)
+{
+  rest_since[i] = -1.0;
+}
+
+int FixActiveZone::pack_exchange(int i, double *buf)
+{
+  buf[0] = rest_since[i];
+  return 1;
+}
+
+int FixActiveZone::unpack_exchange(int nlocal, double *buf)
+{
+  rest_since[nlocal] = buf[0];
+  return 1;
+}
+
+int FixActiveZone::pack_restart(int i, double *buf)
+{
+  buf[0] = 2;
+  buf[1] = rest_since[i];
+  return 2;
+}
+
+void FixActiveZone::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  rest_since[nlocal] = extra[nlocal][m + 1];
+}
+
+int FixActiveZone::size_restart(int)
+{
+  return 2;
+}
+
+int FixActiveZone::maxsize_restart()
+{
+  return 2;
+}
+
+double FixActiveZone::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * sizeof(double);
 }
 
 // A rebuild due at the step after the restart (a check found atoms to change) happens in

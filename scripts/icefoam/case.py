@@ -103,8 +103,8 @@ VARIABLES = {
                     "lengths l_c", lo=0, hi=100, group="model"),
     "wake_load": V("", "active zone: a sleeper wakes when its awake neighbours load it above this fraction of a "
                    "bond's rupture force", lo=0, hi=1, open_lo=True, group="model"),
-    "sleep_speed": V("", "active zone: ice outside the zone slower than this fraction of the ship speed falls "
-                     "asleep", lo=0, hi=1, open_lo=True, group="model"),
+    "sleep_speed": V("", "active zone: ice outside the zone slower than this fraction of the ship speed for one "
+                     "heave period falls asleep", lo=0, hi=1, open_lo=True, group="model"),
     "fluid_level": V("", "the water: still (flat, at rest), frozen (the steady double-body flow around the hull, "
                      "carried with the ship; docs/reference/flow_grid.md) or live (the transient VOF around the "
                      "moving hull, run beside the DEM, one snapshot per fluid step)", "choice",

@@ -19,6 +19,12 @@ checks every step). Checks:
  - 1 and 2 ranks (split along the plate, so the wave crosses the ranks' boundary) agree to
    1e-9 of the largest displacement, and a run stopped by a restart file and resumed agrees
    with the uninterrupted one to the same tolerance;
+ - rest_for (a harmonic oscillator beside a sphere at rest, 1 and 2 ranks): an atom falls
+   asleep only after it has been at rest at every check for rest_for steps, at the rebuild
+   after that (so a resting sphere sleeps at step rest_for + 2, counted across a restart
+   file the same), and a sphere carried by a wave does not fall asleep at its turning
+   points, where it is momentarily slower than rest_speed: with rest_for longer than that
+   window it keeps its harmonic motion, with rest_for 1 it is caught at a turning point;
  - a missing group, a zone variable that is not atom-style and a missing keyword stop the
    run with a message that names them.
 Usage: test_active_zone.py LIGGGHTS_ICE_BINARY"""
@@ -52,7 +58,7 @@ fix integrate awake nve/sphere
 """
 ZONE = """
 variable zone atom "x < 0.5*{a}"
-fix zone all active/zone awake asleep zone v_zone rest_speed 1e-3 check_every {check} sleep_every 2 wake_force 1e3
+fix zone all active/zone awake asleep zone v_zone rest_speed 1e-3 rest_for 1 check_every {check} sleep_every 2 wake_force 1e3
 """.format(a=A, check=CHECK)
 LOG = """
 compute kinetic all ke
@@ -145,6 +151,78 @@ testing.check_within("2 ranks against 1, largest position difference / largest d
                      np.abs(two - one).max() / scale, 0.0, 1e-9)
 testing.check_within("resumed from a restart file at step 124 against uninterrupted, largest position "
                      "difference / largest displacement", np.abs(resumed - one).max() / scale, 0.0, 1e-9)
+
+# rest_for: a sphere on a spring (period T, speed amplitude V0) beside one at rest; checks
+# every step. The oscillator is slower than REST = 0.1 V0 for 2 asin(0.1) / (2 pi) = 3.2 % of a
+# period, 32 steps, around each turning point.
+T, V0, REST, STEPS_T = 0.1, 0.1, 0.01, 1000
+MASS = 900 * np.pi / 6 * D ** 3
+OSCILLATOR = lr.PREAMBLE.split("region box")[0] + """region box block -1 7 -1 1 -1 1 units box
+create_box 1 box
+""" + lr.ice_contact() + """
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single 5 0 0 units box
+set group all diameter {d} density 900
+group awake union all
+group asleep subtract all all
+group oscillator id 1
+velocity oscillator set {v0} 0 0
+timestep {dt}
+"""
+OSC_FIXES = """fix spring awake spring/self {k} xyz
+fix integrate awake nve/sphere
+variable zone atom 0
+fix zone all active/zone awake asleep zone v_zone rest_speed {rest} rest_for {rest_for} check_every 1 sleep_every 1 &
+    wake_force 1e4
+variable n_asleep equal count(asleep)
+variable osc_x equal x[1]
+variable osc_v equal vx[1]
+fix log all print 1 "$(step) ${{n_asleep}} ${{osc_x}} ${{osc_v}}" {mode} motion.txt screen no
+"""
+
+
+def oscillator_run(procs, rest_for, split=None):
+    """Table (step, atoms asleep, x and vx of the oscillator) of three periods."""
+    fixes = dict(k=MASS * (2 * np.pi / T) ** 2, rest=REST, rest_for=rest_for)
+    head = OSCILLATOR.format(procs=procs, d=D, v0=V0, dt=T / STEPS_T)
+    if split is None:
+        wd, _ = lr.run(binary, head + OSC_FIXES.format(mode="file", **fixes) + "run %d\n" % (3 * STEPS_T),
+                       nprocs=int(procs.split()[0]))
+    else:
+        wd, _ = lr.run(binary, head + OSC_FIXES.format(mode="file", **fixes) + "run %d\nwrite_restart half.restart\n"
+                       % split, nprocs=int(procs.split()[0]))
+        resumed = lr.PREAMBLE.split("region box")[0].format(procs=procs) + """read_restart half.restart
+neighbor 0.1 bin
+neigh_modify delay 0
+hard_particles yes
+""" + lr.ice_contact() + "timestep %g\n" % (T / STEPS_T) + OSC_FIXES.format(mode="append", **fixes) + \
+            "run %d\n" % (3 * STEPS_T - split)
+        wd, _ = lr.run(binary, resumed, nprocs=int(procs.split()[0]), workdir=wd)
+    return lr.read_table(os.path.join(wd, "motion.txt"))
+
+
+REST_FOR = STEPS_T // 10  # 100 steps, three times the oscillator's window at rest
+for procs in ("1 1 1", "2 1 1"):
+    m = oscillator_run(procs, REST_FOR)
+    asleep_from = m[m[:, 1] >= 1, 0].min()
+    testing.check_within("%s rank(s): the resting sphere falls asleep at step rest_for + 2" % procs[0],
+                         asleep_from, REST_FOR + 2, 0)
+    testing.check(m[:, 1].max() == 1, "%s rank(s): the oscillator never falls asleep at its turning points" % procs[0],
+                  "%d asleep at most" % m[:, 1].max())
+    t = m[:, 0] * T / STEPS_T
+    exact = V0 * T / (2 * np.pi) * np.sin(2 * np.pi * t / T)
+    testing.check_within("%s rank(s): the oscillator's motion against x = V0 T / 2 pi sin(2 pi t / T), largest "
+                         "difference / amplitude" % procs[0], np.abs(m[:, 2] - exact).max() / (V0 * T / (2 * np.pi)),
+                         0.0, 1e-3)
+resumed = oscillator_run("1 1 1", REST_FOR, split=REST_FOR // 2)
+testing.check_within("resumed from a restart file half-way through the resting sphere's rest_for: it falls asleep "
+                     "at the same step", resumed[resumed[:, 1] >= 1, 0].min(), REST_FOR + 2, 0)
+caught = oscillator_run("1 1 1", 1)
+held = caught[caught[:, 1] >= 2]
+testing.check(len(held) > 0 and abs(held[-1, 2]) > 0.99 * V0 * T / (2 * np.pi),
+              "rest_for 1: the oscillator is caught asleep at a turning point, away from its place of rest",
+              "x = %.3g m against an amplitude of %.3g m" % (held[-1, 2] if len(held) else np.nan, V0 * T / (2 * np.pi)))
+
 # bad input names what is wrong and what would be valid
 plate = PLATE.format(procs="1 1 1")
 for what, lines, message in (
@@ -153,7 +231,7 @@ for what, lines, message in (
         ("a zone variable that is not atom-style", "group awake union all\ngroup asleep subtract all all\n"
          "variable zone equal 1\n" + ZONE.split("\n", 2)[2] + "run 1\n", "is not atom-style"),
         ("a missing keyword", "group awake union all\ngroup asleep subtract all all\n"
-         "fix zone all active/zone awake asleep zone v_zone rest_speed 1e-3 check_every 1 wake_force 1e3\n",
+         "fix zone all active/zone awake asleep zone v_zone rest_speed 1e-3 rest_for 1 check_every 1 wake_force 1e3\n",
          "usage: fix ID group active/zone")):
     _, out = lr.run(binary, plate + lines, expect_fail=True)
     testing.check(message in out, "%s stops with a message naming it" % what, message)
