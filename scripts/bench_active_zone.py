@@ -9,24 +9,35 @@ changes (issue 16): the same packings with and without it, all else equal.
    after the other so that each has the cores to itself: absorbing edges without and with
    the active zone.
 For each run: mean and maximum ice resistance over the averaging window, broken bonds, the
-loop time of LIGGGHTS, and what the fix reports (asleep at the end, woken by the zone and by
-load, rebuilds forced). Prints a markdown table; with --out PAGE it replaces the script's
+loop time of LIGGGHTS, what the fix reports (asleep at the end, woken by the zone and by
+load, rebuilds forced), and how the far field moves: the rms speed over the window's dumps of
+the ice that starts between the zone's side and the absorbing band (FAR_Y).
+It adds, for the record, the runs of the zone before rest_for (commit a62d053: atoms fell
+asleep at the first check that found them slow) where they are: the coarse members in
+--before (default runs/sensitivity/absorber_15_zone_instant), the paper case's in
+runs/active_zone/ship_5kn_1.5m/absorber_15_zone_instant. Prints a markdown table; with --out PAGE it replaces the script's
 section there (docs/validation/dem_cost.md).
 Usage: bench_active_zone.py [--members 2] [--jobs 2] [--full] [--np 2] [--report-only]
                             [--out docs/validation/dem_cost.md]"""
 import argparse
 import glob
+import json
 import math
 import os
 import re
 import shutil
 import sys
 
+import numpy as np
+
 from icefoam import liggghts, matrix, paths, report, sensitivity, ship_run
 
 WITHOUT, WITH = "absorber_15", "absorber_15_zone"
 FULL_CASE = "ship_5kn_1.5m"
 FULL_OUT = os.path.join(paths.ROOT, "runs", "active_zone")
+BEFORE_SUFFIX = "_instant"  # the runs of the zone before rest_for
+BEFORE = os.path.join(paths.ROOT, "runs", "sensitivity", WITH + BEFORE_SUFFIX)
+FAR_Y = (32.0, 45.0)  # |y| (m) of the far field: beyond the zone's side (B/2 + l_c = 31.2 m), short of the bands
 
 
 def full_dir(row):
@@ -58,6 +69,28 @@ def zone_report(dem):
                              r"(\d+) by load, put (\d+) to sleep, and forced (\d+) rebuilds", open(log).read()):
             found = tuple(int(g) for g in m.groups())
     return found
+
+
+def far_field_speed(dem):
+    """rms speed (m/s) over the averaging window's dumps of the ice that starts at FAR_Y from
+    the track, or None without dumps in the window."""
+    with open(os.path.join(dem, "post", "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(dem, "post", "run.json")) as f:
+        dt = float(json.load(f)["parameters"]["dt"])
+    dumps = sorted(glob.glob(os.path.join(dem, "post", "ice_[0-9]*.vtk")),
+                   key=lambda p: int(re.search(r"(\d+)\.vtk$", p).group(1)))
+    start = liggghts.read_vtk(dumps[0])
+    y0 = dict(zip(start["id"].astype(int), start["x"][:, 1]))
+    squares = []
+    for path in dumps:
+        t = int(re.search(r"(\d+)\.vtk$", path).group(1)) * dt
+        if not summary["t_bow_in_s"] <= t <= summary["t_far_edge_s"]:
+            continue
+        frame = liggghts.read_vtk(path)
+        far = np.array([FAR_Y[0] < abs(y0[i]) < FAR_Y[1] for i in frame["id"].astype(int)])
+        squares.append((frame["v"][far] ** 2).sum(axis=1))
+    return math.sqrt(np.concatenate(squares).mean()) if squares else None
 
 
 def cost_points(dem):
@@ -97,14 +130,16 @@ def row_line(label, folder):
     """(the member's results with its loop time, or None; its table line)."""
     m = matrix.read_member(folder)
     if m is None:
-        return None, "| %s | (not run) | | | | | | |" % label
+        return None, "| %s | (not run) | | | | | | | |" % label
     dem = os.path.join(folder, "DEM")
     m["loop_s"] = loop_seconds(dem)
     z = zone_report(dem)
     zone = "-" if z is None else "%d / %d / %d / %d / %d" % z
-    return m, "| %s | %.3f +- %.3f | %.2f | %d | %.1f | %d | %.0f (%d) | %s |" % (
+    far = far_field_speed(dem)
+    return m, "| %s | %.3f +- %.3f | %.2f | %d | %.1f | %s | %d | %.0f (%d) | %s |" % (
         label, m["mean_ice_resistance_N"] / 1e6, m["mean_standard_error_N"] / 1e6, m["max_ice_resistance_N"] / 1e6,
-        m["bonds_broken"], m["damage_half_width_m"], m["particles"], m["loop_s"], m["cores"], zone)
+        m["bonds_broken"], m["damage_half_width_m"], "-" if far is None else "%.3f" % far, m["particles"],
+        m["loop_s"], m["cores"], zone)
 
 
 def difference_line(name, a, b):
@@ -126,6 +161,7 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="ranks of each paper-case run (default 2)")
     ap.add_argument("--out-runs", default=os.path.join(paths.ROOT, "runs", "sensitivity"),
                     help="the coarse members' folders (those of scripts/run_sensitivity.py)")
+    ap.add_argument("--before", default=BEFORE, help="the coarse members of the zone before rest_for, if there")
     ap.add_argument("--report-only", action="store_true", help="only gather the results and write them")
     ap.add_argument("--out", help="page whose bench_active_zone.py section to replace")
     a = ap.parse_args()
@@ -134,23 +170,36 @@ def main():
         failed += sensitivity.run(a.out_runs, [WITHOUT, WITH], a.members, 1, a.jobs)
         if a.full:
             failed += run_full(a.np)
-    rows = ["| run | mean ice resistance (MN) | max (MN) | bonds broken | damage half width (m) | particles | "
-            "LIGGGHTS loop s (ranks) | asleep at end / woken by zone / by load / put to sleep / rebuilds forced |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = ["| run | mean ice resistance (MN) | max (MN) | bonds broken | damage half width (m) | "
+            "far field rms speed (m/s) | particles | LIGGGHTS loop s (ranks) | "
+            "asleep at end / woken by zone / by load / put to sleep / rebuilds forced |",
+            "|---|---|---|---|---|---|---|---|---|"]
     notes, complete = [], []   # complete: (label, DEM folder) of every run with results
+    # (run, folder without, folder with, what "with" is): each run without is listed once
     runs = [("coarse, packing %d" % (k + 1), sensitivity.member_dir(a.out_runs, WITHOUT, k),
-             sensitivity.member_dir(a.out_runs, WITH, k)) for k in range(a.members)]
+             sensitivity.member_dir(a.out_runs, WITH, k), "with the active zone") for k in range(a.members)]
+    if os.path.isdir(a.before):
+        runs += [("coarse, packing %d" % (k + 1), sensitivity.member_dir(a.out_runs, WITHOUT, k),
+                  os.path.join(a.before, "m%d" % k), "with the zone before rest_for") for k in range(a.members)]
     if a.full or os.path.isdir(full_dir(WITHOUT)):
-        runs.append(("paper case, packing 1", full_dir(WITHOUT), full_dir(WITH)))
-    for label, without, with_zone in runs:
+        runs.append(("paper case, packing 1", full_dir(WITHOUT), full_dir(WITH), "with the active zone"))
+    if os.path.isdir(full_dir(WITH + BEFORE_SUFFIX)):
+        runs.append(("paper case, packing 1", full_dir(WITHOUT), full_dir(WITH + BEFORE_SUFFIX),
+                     "with the zone before rest_for"))
+    listed = {}
+    for label, without, with_zone, variant in runs:
         found = []
-        for name, folder in (("without", without), ("with the active zone", with_zone)):
+        for name, folder in (("without", without), (variant, with_zone)):
+            if folder in listed:
+                found.append(listed[folder])
+                continue
             m, line = row_line("%s, %s" % (label, name), folder)
             rows.append(line)
             if m is not None:
-                complete.append(("%s, %s" % (label, name.split()[0]), os.path.join(folder, "DEM")))
+                complete.append(("%s, %s" % (label, name), os.path.join(folder, "DEM")))
+            listed[folder] = m
             found.append(m)
-        note = difference_line(label, *found)
+        note = difference_line("%s, %s" % (label, variant), *found)
         if note:
             notes.append("- " + note)
     figures = []
@@ -158,19 +207,20 @@ def main():
         cost_png = os.path.join(os.path.dirname(os.path.abspath(a.out)), "figures", "active_zone_cost.png")
         plot_cost(cost_png, complete)
         figures.append("![wall time per simulated second against the atoms awake](figures/active_zone_cost.png)")
-    if a.out and os.path.isdir(full_dir(WITH)):
-        for row, name in ((WITHOUT, "without"), (WITH, "with")):
+    if a.out:
+        for row, name, words in ((WITHOUT, "without", "without the active zone"), (WITH, "with", "with the active zone"),
+                                 (WITH + BEFORE_SUFFIX, "with_before_rest_for", "with the zone before rest_for")):
             shot = os.path.join(full_dir(row), "DEM", "post", "ice_snapshots.png")
             if os.path.isfile(shot):
                 target = os.path.join(os.path.dirname(os.path.abspath(a.out)), "figures", "active_zone_%s.png" % name)
                 shutil.copy(shot, target)
-                figures.append("![paper case, %s the active zone](figures/%s)" % (name, os.path.basename(target)))
+                figures.append("![paper case, %s](figures/%s)" % (words, os.path.basename(target)))
     text = ("Absorbing edges of 15 m (`absorber_width 15`) in both runs of a pair; the pair differs only in "
             "`active_zone`. Mean +- the standard error of the window's batch means (one packing each). Runs of a "
             "pair shared the machine with each other (coarse) or ran alone one after the other (paper case).\n\n"
             + "\n".join(rows) + "\n\n" + "\n".join(notes)
             + ("\n\nThe cost against the ice awake (each point one thermo interval of a run), then the paper "
-               "case's top views, coloured by fragment, without and with the active zone:\n\n"
+               "case's top views, coloured by fragment:\n\n"
                + "\n\n".join(figures) if figures else ""))
     print(text)
     if a.out:

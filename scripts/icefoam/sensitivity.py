@@ -72,6 +72,9 @@ ROWS = [
      "heaves at 0.2-0.35 m/s): sponge bands over 0.75 l_c of the sides and the far end"),
     ("absorber_15_zone", "active zone", "on, absorbing bands 15 m", [("absorber_width", "15"), ("active_zone", "yes")],
      "ice at rest outside l_c of the hull sleeps (issue 16): must give the answer of absorber_15"),
+    ("absorber_15_width_160", "sheet edges", "absorbing bands 15 m, 160 m wide",
+     [("absorber_width", "15"), ("sheet_width", "160")],
+     "whether the edge condition still matters 80 m from the track: against width_160 (tethered, reflecting)"),
 ]
 ROW_IDS = [r[0] for r in ROWS]
 
