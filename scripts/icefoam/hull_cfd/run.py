@@ -152,6 +152,11 @@ def main(argv=None):
     return run_transient(a, case, minfo, V)
 
 
+def auto_max_dt(cell_size):
+    """The transient's default largest time step (s) on a mesh of cell size h: 0.4 sqrt(h / g)."""
+    return round(0.4 * math.sqrt(cell_size / GRAVITY), 4)
+
+
 def run_transient(a, case, minfo, V):
     a.ramp = 10.0 if a.ramp is None else a.ramp
     a.end = 60.0 if a.end is None else a.end
@@ -162,7 +167,7 @@ def run_transient(a, case, minfo, V):
               "from rest at once (ramp 0) the h = 4 m hull diverged at 93 s, with either time step tried "
               "(docs/reference/hull_cfd.md)", file=sys.stderr)
     if a.max_dt is None:
-        a.max_dt = round(0.4 * math.sqrt(minfo.get("cell_size", 4.0) / GRAVITY), 4)
+        a.max_dt = auto_max_dt(minfo.get("cell_size", 4.0))
     with open(os.path.join(case, "system", "caseParameters"), "w") as f:
         f.write(f"""FoamFile {{ version 2.0; format ascii; class dictionary; location "system"; object caseParameters; }}
 // written by scripts/run_hull.py
