@@ -88,8 +88,9 @@ int group_bit(Group *group, Error *error, const char *name)
 /* ---------------------------------------------------------------------- */
 
 FixActiveZone::FixActiveZone(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), zone_var(-1), wake_force(-1.0), rest_speed(-1.0), check_every(0), rest_for(0),
-  sleep_every(0), last_sleep_build(-1), rest_since(NULL), woken_by_zone(0.0), woken_by_load(0.0), put_to_sleep(0.0), forced_builds(0.0)
+  Fix(lmp, narg, arg), zone_var(-1), wake_force(-1.0), rest_speed(-1.0), rest_for(0), check_every(0),
+  sleep_every(0), last_sleep_build(-1), rest_since(NULL), woken_by_zone(0.0), woken_by_load(0.0),
+  put_to_sleep(0.0), forced_builds(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "Fix active/zone needs atom_style granular (radius, rmass, omega)");
