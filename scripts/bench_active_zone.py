@@ -15,8 +15,8 @@ the ice that starts between the zone's side and the absorbing band (FAR_Y).
 It adds, for the record, the runs of the zone before rest_for (commit a62d053: atoms fell
 asleep at the first check that found them slow) where they are: the coarse members in
 --before (default runs/sensitivity/absorber_15_zone_instant), the paper case's in
-runs/active_zone/ship_5kn_1.5m/absorber_15_zone_instant. Prints a markdown table; with --out PAGE it replaces the script's
-section there (docs/validation/dem_cost.md).
+runs/active_zone/ship_5kn_1.5m/absorber_15_zone_instant. Prints a markdown table; with
+--out PAGE it replaces the script's section there (docs/validation/dem_cost.md).
 Usage: bench_active_zone.py [--members 2] [--jobs 2] [--full] [--np 2] [--report-only]
                             [--out docs/validation/dem_cost.md]"""
 import argparse
