@@ -67,8 +67,6 @@ def main():
                   lambda name=name, w=w: matrix.member_command(
                       run_dir(a.out_runs, name, w), name, [("sheet_width", str(w)), ("run_time", repr(a.run_time))], 1))
                  for name, widths in SHEETS for w in widths]
-        for _, folder, _ in queue:
-            os.makedirs(folder, exist_ok=True)
         failed = matrix.run_members(queue, 1, "bench_cost_scaling")
     rows = ["| case | sheet (m) | particles | simulated (s) | LIGGGHTS loop (s) | per simulated s | "
             "per particle-step (us) | packing (s) |", "|---|---|---|---|---|---|---|---|"]

@@ -18,11 +18,11 @@ import sys
 
 import numpy as np
 
-from icefoam import matrix, paths, report
+from icefoam import matrix, paths, report, ship_run
 from icefoam.hull_cfd import run as hull_run
 
 CASE = "ship_smoke"
-CELL_SIZE = 2.0                                  # flow_cell_size default (m)
+CELL_SIZE = float(ship_run.MODEL_DEFAULTS["flow_cell_size"][0])   # the runner's CFD mesh (m)
 AUTO_DT = hull_run.auto_max_dt(CELL_SIZE)    # run_hull.py's default fluid step at that mesh
 STEPS = (("auto", AUTO_DT), ("half", 0.5 * AUTO_DT))
 LIVE = [("fluid_level", "live"), ("live_warmup", "12"), ("run_time", "3"), ("packing", "random")]
@@ -55,8 +55,6 @@ def main():
         queue = [("%s m%d" % (step, k), member_dir(a.out_runs, step, k),
                   lambda step=step, k=k: matrix.member_command(member_dir(a.out_runs, step, k), CASE, pairs(step, k), 1))
                  for k in range(a.members) for step, _ in STEPS]
-        for _, folder, _ in queue:
-            os.makedirs(folder, exist_ok=True)
         failed = matrix.run_members(queue, 1, "bench_live_fluid_step")
     rows = ["| fluid step | packing | mean ice resistance since first contact (kN) | max (kN) | bonds broken | wall s |",
             "|---|---|---|---|---|---|"]

@@ -41,7 +41,7 @@ def run(name, extra):
         return json.load(f)
 
 
-step = hull_run.auto_max_dt(2.0)   # the default fluid step at the runner's default mesh, h = 2 m
+step = hull_run.auto_max_dt(float(ship_run.MODEL_DEFAULTS["flow_cell_size"][0]))   # the default fluid step
 full = run("step_auto", LIVE)
 half = run("step_half", LIVE + ["--var", "flow_max_dt", repr(0.5 * step)])
 still = run("still", [])
