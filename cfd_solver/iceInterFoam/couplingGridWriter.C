@@ -566,11 +566,19 @@ void Foam::couplingGridWriter::findNodes(const vector& d)
     if (Pstream::master())
     {
         segCount_.setSize(nNodes_, 0);
+        segHullBelow_.setSize(nNodes_, 0);
         for (label q = 0; q < nSub; ++q)
         {
             if (subCode[q] != labelMax)
             {
                 ++segCount_[q/M];
+            }
+            else if
+            (
+                position(q/M).z() + ((q%M + 0.5)/M - 0.5)*spacing_.z() < 0
+            )
+            {
+                ++segHullBelow_[q/M];
             }
         }
     }
@@ -989,12 +997,15 @@ void Foam::couplingGridWriter::write()
                 alphaSum_[segNodes[si]] += sums[si];
             }
         }
-        // A node found: alpha the mean over its segment's points found
+        // A node found: alpha the mean over its segment's points, a point in
+        // no fluid cell (in the hull) water below z = 0 and air above, so
+        // that the calm surface at the hull comes out at z = 0
         for (label n = 0; n < nNodes_; ++n)
         {
             if (segCount_[n] > 0 && !std::isnan(data_[7*n]))
             {
-                data_[7*n + 6] = float(alphaSum_[n]/segCount_[n]);
+                data_[7*n + 6] =
+                    float((alphaSum_[n] + segHullBelow_[n])/nAlpha);
             }
             alphaSum_[n] = 0;
         }

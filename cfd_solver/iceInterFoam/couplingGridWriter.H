@@ -88,9 +88,11 @@ class couplingGridWriter
     labelList segStart_;
     labelList segCells_;
 
-    //- Master: every processor's segNodes_, the points found per node
+    //- Master: every processor's segNodes_, the points found per node, and
+    //  the points in no fluid cell (the hull) below the calm waterline z = 0
     labelListList procSegNodes_;
     labelList segCount_;
+    labelList segHullBelow_;
 
     label nNodes_;
     label nFound_;

@@ -174,6 +174,9 @@ def summarize(dem):
                "t_end_s": float(t[-1]), "bonds_broken": float(data[-1, 6])}
     stats, after = resistance_statistics(t, resistance, t_contact, t_bow_in, t_far_edge)
     summary.update(stats)
+    # the first impact: while the stem advances one sphere diameter past the ice edge
+    first = (t >= t_contact) & (t <= t_contact + case.number(params, "diameter") / speed)
+    summary["first_contact_peak_N"] = float(resistance[first].max()) if first.any() else 0.0
     summary["basis"] = window_basis(after.sum() >= 2, t[-1], t_bow_in, t_far_edge, l_c)
 
     extent, _ = damage_extent(post, 0.5 * case.number(params, "sheet_width"), case.number(params, "sheet_length"),

@@ -17,6 +17,7 @@ case_test(cases.ship_smoke.derived_settings test_derived_settings.py 600 "cases;
 case_test(cases.ship_smoke.frozen_flow test_ship_frozen.py 900 "cases;mpi;cfd" 2)
 case_test(cases.ship_smoke.live_flow test_ship_live.py 900 "cases;mpi;cfd" 2)
 case_test(cases.ship_smoke.live_fluid_step test_ship_live_fluid_step.py 900 "cases;mpi;cfd" 2)
+case_test(cases.ship_smoke.frozen_vs_live test_ship_frozen_vs_live.py 900 "cases;mpi;cfd" 2)
 case_test(cases.matrix.smoke_validation test_matrix.py 900 "cases;mpi" 2)
 case_test(cases.sensitivity.smoke_rows test_sensitivity.py 900 "cases;mpi" 2)
 case_test(cases.cost_accuracy.report test_cost_accuracy.py 120 "cases")

@@ -67,9 +67,10 @@ b_dir, b_out, b = run("fluid_every_5", FROZEN + ["--var", "fluid_every", "5", "-
 testing.check("flow: steady double body" not in b_out, "a flow grid given by file is used, not solved again")
 with open(os.path.join(root, "tests", "cases", "reference", "ship_smoke.json")) as f:
     sigma = json.load(f)["bands"]["mean_ice_resistance_N"] / 4.0
-peak = abs(b["max_ice_resistance_N"] - a["max_ice_resistance_N"]) / a["max_ice_resistance_N"]
+peak = abs(b["first_contact_peak_N"] - a["first_contact_peak_N"]) / a["first_contact_peak_N"]
 testing.check(peak < 1e-3, "halving the fluid step moves the first-contact peak by < 0.1 %",
-              "%.4f %% (%.1f -> %.1f kN)" % (100 * peak, a["max_ice_resistance_N"] / 1e3, b["max_ice_resistance_N"] / 1e3))
+              "%.4f %% (%.1f -> %.1f kN)" % (100 * peak, a["first_contact_peak_N"] / 1e3,
+                                            b["first_contact_peak_N"] / 1e3))
 mean = abs(b["mean_ice_resistance_N"] - a["mean_ice_resistance_N"])
 testing.check(mean < 3 * math.sqrt(2) * sigma, "halving the fluid step moves the mean by < 3 sqrt(2) sigma",
               "%.1f -> %.1f kN (sigma %.1f kN)" % (a["mean_ice_resistance_N"] / 1e3, b["mean_ice_resistance_N"] / 1e3,

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The smoke case at the live-CFD level (fluid_level live): the runner starts the transient
-VOF around the case's hull (mesh_hull.py + run_hull.py --coupling-grid, h = 2 m, 23 144
-cells, one rank) beside the DEM (one rank), which takes each snapshot of the fluid as its
-clock reaches it. Checks:
+VOF around the case's hull (mesh_hull.py + run_hull.py --coupling-grid, one rank) beside the
+DEM (one rank), which takes each snapshot of the fluid as its clock reaches it; on the coarse
+h = 4 m mesh (flow_cell_size 4, 14 524 cells: 38 s a run against 90 s at the default h = 2 m,
+whose flow cases.ship_smoke.frozen_vs_live checks). Checks:
  - the run completes, the fluid with it, and writes the same output files as the other levels;
  - every particle lies over the coupling grid at the start; the fix reports the snapshots used;
  - far from the hull (40-48 m ahead of the stem, where the double body's flow is below 1 % of
@@ -36,7 +37,8 @@ from icefoam import case, flow_grid, ice_sheet, liggghts, paths, ship_run, testi
 root, work = sys.argv[1], os.path.join(sys.argv[2], "live")
 RUNNER = ["/usr/bin/python3", os.path.join(root, "scripts", "run_ship_case.py")]
 LIVE_WARMUP = 12.0    # s: the 10 s ramp and 2 s at speed (a CI-sized warm-up; the default is one ship length more)
-LIVE = ["--var", "fluid_level", "live", "--var", "live_warmup", repr(LIVE_WARMUP), "--var", "run_time", "3"]
+LIVE = ["--var", "fluid_level", "live", "--var", "live_warmup", repr(LIVE_WARMUP), "--var", "run_time", "3",
+        "--var", "flow_cell_size", "4"]
 shutil.rmtree(work, ignore_errors=True)
 
 
@@ -145,10 +147,10 @@ testing.check(history(play_dir) == history(live_dir),
 # which the still-water ensemble reproduces to 0.006 % (tests/cases/reference/ship_smoke.json),
 # within 0.1 % (the frozen level's bound for a changed fluid step)
 np2_dir, _, np2 = run("np2", LIVE + ["--var", "fluid_ranks", "2"], np_=2)
-peak = abs(np2["max_ice_resistance_N"] - live["max_ice_resistance_N"]) / live["max_ice_resistance_N"]
+peak = abs(np2["first_contact_peak_N"] - live["first_contact_peak_N"]) / live["first_contact_peak_N"]
 testing.check(peak < 1e-3, "fluid and DEM on 2 ranks each: the first-contact peak within 0.1 % of 1 + 1 ranks",
               "%.4f %% (%.1f -> %.1f kN); mean %.1f -> %.1f kN" % (
-                  100 * peak, live["max_ice_resistance_N"] / 1e3, np2["max_ice_resistance_N"] / 1e3,
+                  100 * peak, live["first_contact_peak_N"] / 1e3, np2["first_contact_peak_N"] / 1e3,
                   live["mean_ice_resistance_N"] / 1e3, np2["mean_ice_resistance_N"] / 1e3))
 
 # a fluid run that dies mid-way: iceInterFoam killed once it has written a few snapshots; the
@@ -182,11 +184,15 @@ testing.check(killed == 1 and proc.returncode != 0 and status == "failed" and "t
 # bands are those of another member of the same ensemble, not of round-off: mean and broken
 # bonds within 30 % (measured 2026-12-18: mean +9.8 %, bonds 114 against 113). Not the maximum:
 # this case's first-contact peak, just after the restart, came out 570, 820 and 836 kN with three
-# step sequences of the fluid (2026-12-18), so it is no measure of a restart
+# step sequences of the fluid (2026-12-18), so it is no measure of a restart. On the default
+# h = 2 m mesh: on h = 4 m the fluid finishes before the DEM's 1 s restart, and nothing is left to
+# restart; the uninterrupted run to compare with on that mesh too
+LIVE_H2 = LIVE[:-3] + ["--var", "flow_cell_size", "2"]
+whole_dir, _, whole = run("whole_h2", LIVE_H2)
 stopped = os.path.join(work, "stopped")
 ship_run.copy_case("ship_smoke", stopped)
 stopped_dem = os.path.join(stopped, "DEM")
-proc = subprocess.Popen(RUNNER + [stopped, "--np", "1", "--no-setup"] + LIVE, stdout=subprocess.PIPE,
+proc = subprocess.Popen(RUNNER + [stopped, "--np", "1", "--no-setup"] + LIVE_H2, stdout=subprocess.PIPE,
                         stderr=subprocess.STDOUT, text=True, errors="replace")
 deadline = time.time() + 600
 while proc.poll() is None and time.time() < deadline and not any(s * 1e-4 >= 1.0 - 1e-9 for s in
@@ -212,12 +218,12 @@ testing.check(p.returncode == 0 and record["status"] == "complete" and len(resta
                                                             record.get("fluid_status")))
 resumed = json.load(open(os.path.join(stopped_dem, "post", "summary.json")))
 whole_rows, resumed_rows = (np.loadtxt(os.path.join(d, "DEM", "post", "resistance.txt"), comments="#")
-                            for d in (live_dir, stopped))
+                            for d in (whole_dir, stopped))
 before = whole_rows[:, 0] <= 1.0
 testing.check(np.array_equal(resumed_rows[:len(whole_rows[before])], whole_rows[before]),
               "the resistance history up to the restart is the uninterrupted run's")
 for key in ("mean_ice_resistance_N", "bonds_broken"):
-    testing.check_close("after the restart, %s within another member's band" % key, resumed[key], live[key], 0.3)
+    testing.check_close("after the restart, %s within another member's band" % key, resumed[key], whole[key], 0.3)
 
 unfinished = os.path.join(work, "unfinished")
 os.makedirs(unfinished)

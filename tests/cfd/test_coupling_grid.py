@@ -335,8 +335,8 @@ def main():
         cells = sample(case, tname, Q.reshape(-1, 3), ["alpha.water"], "cell", "alpha")["alpha.water"][:, 0]
         cells = cells.reshape(Q.shape[:-1])
         n_found = np.isfinite(cells).sum(axis=-1)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            mean = np.where(np.isfinite(cells), cells, 0.0).sum(axis=-1) / n_found
+        # a point in no cell (the hull) counts as water below z = 0 and air above
+        mean = np.where(np.isfinite(cells), cells, Q[..., 2] < 0).sum(axis=-1) / N_ALPHA
         a = v[ks][..., 6]
         ok = np.isfinite(a) & (n_found > 0)
         err = np.abs(a[ok] - mean[ok])

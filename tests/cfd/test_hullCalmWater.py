@@ -4,7 +4,8 @@
 Coarse mesh (h = 4 m, about 5e3 cells, half domain); bounds and measured values in
 docs/reference/hull_cfd.md:
   0. mesh_hull refuses an open STL, a hull that does not cross the waterline, a
-     domain that does not fit the hull and a double body without the pinned waterline
+     domain that does not fit the hull, a double body without the pinned waterline and a
+     surface aspect that is no power of 2
      (exit 2, message);
   1. hull at rest (static mesh), REST_T s: the flat free surface stays flat
      (water volume conserved, interface cells stay within one cell of z = 0),
@@ -106,7 +107,8 @@ def main():
                 ("hull below the waterline", ["--stl", os.path.join(work, "sunk.stl")], "waterline"),
                 ("domain too short ahead", ["--stl", stl, "--upstream", "0.05"], "does not fit"),
                 ("a double body without the pinned waterline", ["--stl", stl, "--double-body", "--no-pin"],
-                 "needs the pinned waterline")):
+                 "needs the pinned waterline"),
+                ("a surface aspect that is no power of 2", ["--stl", stl, "--surface-aspect", "3"], "power of 2")):
             r = subprocess.run(mesh + args + ["--cell-size", str(H), "--case", os.path.join(work, "bad"),
                                               "--check-only"], capture_output=True, text=True)
             testing.check(r.returncode == 2 and expect in r.stderr, f"mesh_hull rejects {name}: rc {r.returncode}, "

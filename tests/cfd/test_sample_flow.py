@@ -70,9 +70,11 @@ BERNOULLI_FROM = 3 * H   # m ahead of the stem
 #    (820 node volumes); on top, a mean offset of the snapped mesh surface of 0.1 m would be 2.6 %.
 #    Measured 0.05 %.
 NAN_VOLUME_TOL = 0.05
-# e. Potential flow: u = V at the stagnation point, V (r_s / (r_s + d))^2 = 0.52 V a node (2 m)
-#    ahead; the no-slip stem (u = V) spread over the first 4 m cell raises it. Measured 0.54 V.
-STAG_RANGE = (0.2, 1.0)
+# e. Pushed forward (u = V at the stagnation point on the stem), by less than V. At the node 2 m
+#    ahead, top layer: 0.12 V on h = 2 and 1.41 m with mesh_hull's flat surface cells (converged),
+#    0.19 V on this h = 4 m mesh; 0.54 and 0.39 V on h = 4 and 2 m cubes, the no-slip stem spread
+#    over a first cell 4 or 2 m deep (2026-12-25). A lower bound of a third of the converged value.
+STAG_RANGE = (0.04, 1.0)
 
 
 def run(cmd, env, **kw):

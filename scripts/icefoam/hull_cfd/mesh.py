@@ -16,7 +16,10 @@ a full hull (it is cut at the symmetry plane y = 0) or a half hull with y >= 0.
 Cell sizes (h = --cell-size, the "basic size"):
   background 8h (blockMesh, z = 0 on a cell face), level 1 (4h) in a free-surface
   band over the whole domain, level 2 (2h) in a Kelvin-wake box and around the hull,
-  level 3 (h) on the hull surface and in a free-surface box around the hull.
+  level 3 (h) on the hull surface and in a free-surface box around the hull. Near z = 0
+  every cell is --surface-aspect (default 4) times flatter than wide: before snappyHexMesh,
+  refineMesh halves the background cells within 8h of z = 0 in z, then those within 4h
+  (aspect 4), and so on; snappy's refinement keeps the aspect.
 Domain (L = hull length from the STL): --upstream L ahead of the bow, --downstream
 2L behind the stern, --side 1.5L, --depth 1L below z = 0, top = deck + 0.1L;
 see docs/reference/hull_cfd.md for the physics behind these defaults.
@@ -41,6 +44,10 @@ from ..stl import MeshError
 from . import waterline
 
 NLEV = 3            # refinement levels between background (2^NLEV h) and h
+SURFACE_ASPECT = 4  # free-surface cells h x h x h/4: with cubes the transient grows a current ahead of the bow
+                    # (docs/validation/steady_vs_transient.md, "One factor at a time")
+MAX_BOUNDARY_SKEWNESS = 20   # snappyHexMesh's maxBoundarySkewness (caseDicts/meshQualityDict)
+LEVEL_WITHIN = 0.01  # pin_waterline drops points this close to z = 0 [free-surface cell heights] straight down
 
 
 def wetted_area(tris, full):
@@ -105,6 +112,32 @@ boundary
     bottom {{ type patch; faces ((0 3 2 1)); }}
     top    {{ type patch; faces ((8 9 10 11)); }}
 );
+"""
+
+
+def surface_band_dict(dom, band):
+    """topoSet: the cellSet surfaceBand of the cells whose centres lie within band of z = 0."""
+    lo = (dom["xmin"] - 1, -1, -band)
+    hi = (dom["xmax"] + 1, dom["ymax"] + 1, band)
+    return foam_header("dictionary", "topoSetDict") + f"""actions
+(
+    {{ name surfaceBand; type cellSet; action new; source boxToCell; sourceInfo {{ box {fmt(lo)} {fmt(hi)}; }} }}
+);
+"""
+
+
+# refineMesh: split the cells of surfaceBand in z only (hexes of the background: no hanging nodes)
+REFINE_Z = foam_header("dictionary", "refineMeshDict") + """set             surfaceBand;
+coordinateSystem global;
+globalCoeffs
+{
+    tan1 (1 0 0);
+    tan2 (0 1 0);
+}
+directions      (normal);
+useHexTopology  yes;
+geometricCut    no;
+writeMesh       no;
 """
 
 
@@ -217,6 +250,23 @@ def run(cmd, case, log):
         raise MeshError(str(e))
 
 
+def check_mesh_ok(case, log):
+    """checkMesh's verdict, with snappyHexMesh's own bound for boundary faces: a mesh whose only
+    failed check is skewness on boundary faces (the hull's snapped faces) up to
+    MAX_BOUNDARY_SKEWNESS passes (checkMesh applies its internal bound 4 to them too)."""
+    if "Mesh OK." in log:
+        return True
+    failed = re.findall(r"^\s*\*\*\*(.*)$", log, re.M)
+    m = re.match(r"Max skewness = ([0-9.eE+-]+)", failed[0].strip()) if len(failed) == 1 else None
+    if not m or float(m.group(1)) > MAX_BOUNDARY_SKEWNESS:
+        return False
+    pm = os.path.join(case, "constant", "polyMesh")
+    n_internal = int(re.search(r"nInternalFaces:\s*(\d+)", open(os.path.join(pm, "owner")).read()).group(1))
+    skew = open(os.path.join(pm, "sets", "skewFaces")).read()
+    faces = re.search(r"^\d+\s*\(([\d\s]*)\)", skew[skew.index("* //"):].split("\n", 1)[1].strip(), re.M)
+    return bool(faces) and all(int(f) >= n_internal for f in faces.group(1).split())
+
+
 def make_waterplane_symmetry(boundary_file):
     """subsetMesh puts the exposed z = 0 faces into an empty-type patch 'waterplane' and
     keeps the air patches with no faces: make waterplane a symmetryPlane and drop the
@@ -263,6 +313,10 @@ def _mesh(argv):
                     help="water part only, z = 0 a symmetryPlane: the steady ship-frame case (template hullDoubleBody)")
     ap.add_argument("--template", default=None,
                     help="case template (default cases/common/CFD/hullCalmWater, or hullDoubleBody with --double-body)")
+    ap.add_argument("--surface-aspect", type=int, default=SURFACE_ASPECT, metavar="A",
+                    help=f"cells near z = 0 A times flatter than wide (a power of 2; default {SURFACE_ASPECT}; 1 = "
+                         "cubes): refineMesh halves the background in z near z = 0 log2(A) times before "
+                         "snappyHexMesh, as OpenFOAM's DTCHull tutorial does (see above)")
     ap.add_argument("--force", action="store_true", help="overwrite an existing case directory")
     ap.add_argument("--no-pin", action="store_true",
                     help="keep snappyHexMesh's snapped points (cells may straddle z = 0: spurious currents)")
@@ -271,6 +325,9 @@ def _mesh(argv):
 
     if not (a.cell_size > 0):
         raise MeshError("--cell-size must be > 0")
+    passes = int(round(math.log2(a.surface_aspect))) if a.surface_aspect >= 1 else -1
+    if passes < 0 or 2 ** passes != a.surface_aspect:
+        raise MeshError(f"--surface-aspect {a.surface_aspect}: must be a power of 2 (1, 2, 4, 8, ...)")
     if a.double_body and a.no_pin:
         raise MeshError("--double-body needs the pinned waterline (no cell may straddle z = 0, where the mesh "
                         "is cut): leave out --no-pin")
@@ -333,8 +390,8 @@ def _mesh(argv):
     # a point in the fluid, off cell faces: ahead of the bow, below the surface
     loc = (xb + 0.5 * a.upstream * L + 0.37 * H0, 0.5 * dom["ymax"] + 0.31 * H0, 0.5 * dom["zmin"] + 0.29 * H0)
 
-    info = dict(stl=os.path.abspath(a.stl), cell_size=h, background=H0, levels=NLEV, hull_length=L,
-                hull_bbox=[lo, hi], hull_volume_stl=vol, full_hull=full,
+    info = dict(stl=os.path.abspath(a.stl), cell_size=h, background=H0, levels=NLEV, surface_aspect=a.surface_aspect,
+                hull_length=L, hull_bbox=[lo, hi], hull_volume_stl=vol, full_hull=full,
                 wetted_area_half=wetted_area(tris, full), domain=dom)
     info["wetted_area_full"] = 2 * info["wetted_area_half"]
     # waterline length: x extent of the hull's section by z = 0 (the ITTC-57 length)
@@ -376,12 +433,22 @@ def _mesh(argv):
     t = {}
     t["surfaceFeatureExtract"] = run("surfaceFeatureExtract", case, "surfaceFeatureExtract")
     t["blockMesh"] = run("blockMesh", case, "blockMesh")
+    for k in range(passes):
+        # halve the cells within H0 / 2^k of z = 0 in z (pass k = 0, 1, ...): a graded band whose
+        # cells next to z = 0 are H0 x H0 x H0 / A; z = 0 stays a cell face
+        with open(os.path.join(sysd, "topoSetDict.surface"), "w") as f:
+            f.write(surface_band_dict(dom, H0 / 2 ** k))
+        with open(os.path.join(sysd, "refineMeshDict"), "w") as f:
+            f.write(REFINE_Z)
+        t[f"refineMesh{k}"] = (run("topoSet -dict system/topoSetDict.surface", case, f"topoSet.surface{k}")
+                               + run("refineMesh -dict system/refineMeshDict -overwrite", case, f"refineMesh{k}"))
     t["snappyHexMesh"] = run("snappyHexMesh -overwrite", case, "snappyHexMesh")
     # snapping lifts/lowers hull points that were on z = 0 (flare, raked stem): put them back
     # on the waterline contour so that no cell straddles z = 0 (see scripts/pin_waterline.py)
     if not a.no_pin:
         t0 = time.time()
-        pin = waterline.pin(case, os.path.join(case, "constant", "triSurface", "hull.stl"))
+        pin = waterline.pin(case, os.path.join(case, "constant", "triSurface", "hull.stl"),
+                            level_within=LEVEL_WITHIN * h / a.surface_aspect)
         t["pin_waterline"] = time.time() - t0
         info["pin_waterline"] = pin
         if pin["straddling_cells"]:
@@ -403,7 +470,7 @@ def _mesh(argv):
         cm = f.read()
     m = re.search(r"cells:\s+(\d+)", cm)
     info["cells"] = int(m.group(1)) if m else None
-    info["checkMesh_ok"] = "Mesh OK." in cm
+    info["checkMesh_ok"] = check_mesh_ok(case, cm)
     m = re.search(r"hull\s+(\d+)\s+(\d+)\s+ok", cm)
     info["hull_faces"] = int(m.group(1)) if m else None
     info["mesh_wall_s"] = t

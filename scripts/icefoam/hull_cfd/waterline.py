@@ -66,7 +66,11 @@ def nearest_on_segments(P, segs):
     return out
 
 
-def pin(case, stl_path, patch="hull", sym="midPlane", write=True):
+def pin(case, stl_path, patch="hull", sym="midPlane", write=True, level_within=0.0):
+    """Pins the case's mesh (module doc). A point within level_within [m] of z = 0 only drops
+    onto z = 0, keeping its x and y: it is on the waterline to that tolerance, and a sideways
+    move onto C(0) there (a snapping error of the point, not of its height) can turn a thin
+    cell inside out (0.15 m at the transom inverted two faces of 0.5 m cells)."""
     pm = os.path.join(case, "constant", "polyMesh")
     head, X = read_points(os.path.join(pm, "points"))
     faces = read_faces(os.path.join(pm, "faces"))
@@ -117,8 +121,12 @@ def pin(case, stl_path, patch="hull", sym="midPlane", write=True):
             for k in np.nonzero(sympts[idx])[0]:
                 j = np.argmin(np.abs(ends[:, 0] - X[idx[k], 0]))
                 q[k] = (ends[j, 0], 0.0)
-        Xn[idx, :2] = q
+        sideways = np.abs(X[idx, 2]) > level_within
+        Xn[idx[sideways], :2] = q[sideways]
         Xn[idx, 2] = 0.0
+    # hull points within round-off of z = 0 exactly onto it (their cut-cell fractions would be
+    # 1e-7 off 0 or 1: a cell of 0.99999991 at the transom drove currents of 1e-4 m/s at rest)
+    Xn[hullpts & (np.abs(Xn[:, 2]) <= tol), 2] = 0.0
     # check: cells straddling z = 0 afterwards
     strad = 0
     for ps in cellpts:
