@@ -3,11 +3,13 @@
 
     scripts/bench_forward_current.py [--cell-size 4] [--variants base air_x10 ...] [--out DIR] [--report-only]
 
-Meshes the make_hull hull once (mesh_hull --cell-size H), copies the case per variant, changes
-the one thing the variant names in the copy's dictionaries, runs it (run_hull --speed-kn 5
+Meshes the make_hull hull (mesh_hull --cell-size H, once per set of mesh options the variants
+name), copies the mesh per variant, changes the one thing the variant names in the copy's
+dictionaries, runs it (run_hull --speed-kn 5
 --ramp 30 --end 60 --write-interval 2, serial) and measures, at every write, in the earth frame:
-  water: the mean u / V of the water cells (alpha > 0.5) of the top cell layer (-h < z < 0)
-         0-30 m ahead of the hull's bounding box and within 30 m of its side;
+  water: the mean u / V of the water cells (alpha > 0.5) with -h < z < 0 (the top cell layer of
+         cubes, four of flat cells) 0-30 m ahead of the hull's bounding box and within 30 m of
+         its side;
   air:   the mean (and largest) u / V of the air cells (alpha < 0.01) with 0 < z < 2h there;
   mixed: the share of cells within 2h of z = 0, from 50 m behind the hull to 50 m ahead, with
          0.01 < alpha < 0.99 (the interface's smearing).
@@ -135,9 +137,9 @@ def trend(rows, t0, t1):
 
 def write_report(a, results):
     lines = [f"h = {a.cell_size:g} m, {SPEED_KN:g} kn, `run_hull --ramp {RAMP:g} --end {END:g} --write-interval "
-             f"{WRITE:g}`, serial, one run at a time. Top water = mean earth-frame u / V of the water cells of the "
-             f"top cell layer 0-{AHEAD:g} m ahead of the hull within {SIDE:g} m of its side; air = the air cells of "
-             f"the two layers above z = 0 there (mean, largest); mixed = share of interface cells within 2h of z = 0 "
+             f"{WRITE:g}`, serial, one run at a time. Top water = mean earth-frame u / V of the water cells with "
+             f"-h < z < 0, 0-{AHEAD:g} m ahead of the hull within {SIDE:g} m of its side; air = the air cells with "
+             f"0 < z < 2h there (mean, largest); mixed = share of interface cells within 2h of z = 0 "
              f"from {MIXED_REACH:g} m behind to {MIXED_REACH:g} m ahead of the hull; slope and scatter of the top "
              "water's u / V over 40-60 s (per 10 s; rms about the line).", "",
              "| variant | cells | top water 20 / 40 / 60 s | slope 40-60 s | scatter | air 40 s, mean (max) | "

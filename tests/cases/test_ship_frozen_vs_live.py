@@ -9,7 +9,7 @@ the ice, so that both runs see the same particles in the same places.
  - the total horizontal force on the sheet (along the track): live within TOTAL_TOL of frozen;
  - particle by particle: the rms of the difference below PARTICLE_TOL of the rms force.
 The buoyancy is not compared: the live level has the bow's surface elevation, the frozen level
-the calm surface, by design (docs/reference/coupling.md).
+the calm surface, by design (docs/validation/fluid_levels.md, "Frozen against live").
 Tolerances: the two flows agree near the surface to 0.05 V rms of disturbances of 0.17 V
 (docs/validation/steady_vs_transient.md, h = 2 m), about 30 %; the horizontal force on the
 sheet is mostly the pressure force (9 of 10 kN at the frozen level), linear in the dynamic
