@@ -30,9 +30,8 @@ import numpy as np
 from icefoam import paths, report
 from icefoam.case import KNOT
 from icefoam.hull_cfd import resistance
-from icefoam.openfoam import read_internal_field
+from icefoam.openfoam import cell_centres, read_internal_field
 
-ENV = paths.OPENFOAM_ENV
 PAGE = os.path.join(paths.ROOT, "docs", "validation", "steady_vs_transient.md")
 SPEED_KN, RAMP, END, WRITE = 5.0, 30.0, 60.0, 2.0
 AHEAD, SIDE, MIXED_REACH = 30.0, 30.0, 50.0      # m: the measuring boxes (module doc)
@@ -92,15 +91,13 @@ def run(args, log=None):
 def measure(case, h):
     """The module doc's water, air and mixed numbers at every write time of the case; for a run
     that did not finish, the time it stopped at instead."""
-    cells = json.load(open(os.path.join(case, "meshInfo.json")))["cells"]
+    info = json.load(open(os.path.join(case, "meshInfo.json")))
+    cells, (lo, hi) = info["cells"], info["hull_bbox"]
     if not os.path.exists(os.path.join(case, "runInfo.json")):
         log = open(os.path.join(case, "log.iceInterFoam")).read()
         times = re.findall(r"^Time = (\S+)", log, re.M)
         return dict(cells=cells, stopped_at=float(times[-1]) if times else 0.0, steps=len(times))
-    subprocess.run(["bash", "-c", f'. "{ENV}" && postProcess -func writeCellCentres -time 0'], cwd=case,
-                   stdout=subprocess.DEVNULL, check=True)
-    C = read_internal_field(os.path.join(case, "0", "C"))
-    lo, hi = json.load(open(os.path.join(case, "meshInfo.json")))["hull_bbox"]
+    C = cell_centres(case)
     V = SPEED_KN * KNOT
     ahead = (C[:, 0] > hi[0]) & (C[:, 0] < hi[0] + AHEAD) & (C[:, 1] < hi[1] + SIDE)
     top = ahead & (C[:, 2] > -h) & (C[:, 2] < 0)

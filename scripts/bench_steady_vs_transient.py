@@ -24,22 +24,15 @@ import numpy as np
 from icefoam import paths
 from icefoam.case import KNOT
 from icefoam.hull_cfd import mesh, resistance
-from icefoam.openfoam import read_internal_field
+from icefoam.openfoam import cell_centres, read_internal_field
 
 
-ENV = paths.OPENFOAM_ENV
 DEPTH_BANDS = ((-2, 0), (-4, -2), (-8, -4), (-16, -8))    # m; h = 2 m cells: one to four layers
 
 
 def run(args):
     print("+", " ".join(args), flush=True)
     subprocess.run(args, check=True)
-
-
-def cell_centres(case):
-    subprocess.run(["bash", "-c", f'. "{ENV}" && postProcess -func writeCellCentres -time 0'], cwd=case,
-                   stdout=subprocess.DEVNULL, check=True)
-    return read_internal_field(os.path.join(case, "0", "C"))
 
 
 def main():

@@ -8,7 +8,7 @@ For each basic size h: scripts/mesh_hull.py, scripts/run_hull.py, mean resistanc
 over the last --window s (default last quarter; --double-body: the converged steady R).
 Writes DIR/grid_study.csv and prints a table: h, cells, R, deviation from the finest mesh,
 wall time, wall s per simulated s (--double-body: SIMPLE iterations); then, for every three
-consecutive sizes of one refinement ratio (within 2 %), the ITTC verification of R and its
+sizes of one refinement ratio (within 2 %), the ITTC verification of R and its
 pressure and viscous parts (icefoam.grid_convergence: convergence ratio, order, Richardson
 extrapolation, GCI of the finest of the three), also in DIR/grid_convergence.json.
 """
@@ -35,35 +35,32 @@ ap.add_argument("--out", default="grid_study")
 ap.add_argument("--report-only", action="store_true", help="redo the tables from the cases already in --out")
 a = ap.parse_args()
 os.makedirs(a.out, exist_ok=True)
+
+
+def measured(case, h):
+    """The table's row of a case that has run: R, its parts, cells, wall time, iterations or
+    wall s per simulated s."""
+    run = json.load(open(os.path.join(case, "runInfo.json")))
+    if a.double_body:
+        return dict(h=h, cells=run["cells"], R=run["R"], Rp=run["R_pressure"], Rv=run["R_viscous"],
+                    wall_s=run["solver_wall_s"], per=run["steps"])
+    r = resistance.resistance(case, a.window)
+    return dict(h=h, cells=run["cells"], R=r["mean"], Rp=r["mean_p"], Rv=r["mean_v"],
+                wall_s=run["solver_wall_s"], per=run["wall_s_per_sim_s"])
+
+
 rows = []
 for h in sorted(a.sizes, reverse=True):
     case = os.path.join(a.out, f"h{h:g}")
-    if a.report_only:
-        run = json.load(open(os.path.join(case, "runInfo.json")))
-        if a.double_body:
-            rows.append(dict(h=h, cells=run["cells"], R=run["R"], Rp=run["R_pressure"], Rv=run["R_viscous"],
-                             wall_s=run["solver_wall_s"], per=run["steps"]))
-        else:
-            r = resistance.resistance(case, a.window)
-            rows.append(dict(h=h, cells=run["cells"], R=r["mean"], Rp=r["mean_p"], Rv=r["mean_v"],
-                             wall_s=run["solver_wall_s"], per=run["wall_s_per_sim_s"]))
-        continue
-    subprocess.run([os.path.join(paths.SCRIPTS, "mesh_hull.py"), "--stl", a.stl, "--cell-size", str(h),
-                    "--case", case, "--force"] + (["--double-body"] if a.double_body else []), check=True)
-    runh = [os.path.join(paths.SCRIPTS, "run_hull.py"), "--case", case, "--speed-kn", str(a.speed_kn),
-            "--np", str(a.np), "--no-reconstruct"]
-    if a.double_body:
+    if not a.report_only:
+        subprocess.run([os.path.join(paths.SCRIPTS, "mesh_hull.py"), "--stl", a.stl, "--cell-size", str(h),
+                        "--case", case, "--force"] + (["--double-body"] if a.double_body else []), check=True)
+        runh = [os.path.join(paths.SCRIPTS, "run_hull.py"), "--case", case, "--speed-kn", str(a.speed_kn),
+                "--np", str(a.np), "--no-reconstruct"]
+        if not a.double_body:
+            runh += ["--ramp", str(a.ramp), "--end", str(a.end)] + (["--max-co", str(a.max_co)] if a.max_co else [])
         subprocess.run(runh, check=True)
-        run = json.load(open(os.path.join(case, "runInfo.json")))
-        rows.append(dict(h=h, cells=run["cells"], R=run["R"], Rp=run["R_pressure"], Rv=run["R_viscous"],
-                         wall_s=run["solver_wall_s"], per=run["steps"]))
-        continue
-    subprocess.run(runh + ["--ramp", str(a.ramp), "--end", str(a.end)]
-                   + (["--max-co", str(a.max_co)] if a.max_co else []), check=True)
-    r = resistance.resistance(case, a.window)
-    run = json.load(open(os.path.join(case, "runInfo.json")))
-    rows.append(dict(h=h, cells=run["cells"], R=r["mean"], Rp=r["mean_p"], Rv=r["mean_v"],
-                     wall_s=run["solver_wall_s"], per=run["wall_s_per_sim_s"]))
+    rows.append(measured(case, h))
 fin = rows[-1]["R"]
 with open(os.path.join(a.out, "grid_study.csv"), "w") as f:
     per = "iterations" if a.double_body else "wall_s_per_sim_s"

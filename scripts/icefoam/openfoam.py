@@ -32,6 +32,13 @@ def run_logged(cmd, case, log, tail=2500):
     return time.time() - t0
 
 
+def cell_centres(case):
+    """The cell centres of the case's mesh at time 0 (postProcess writeCellCentres, logged in
+    case/log.writeCellCentres), an (n, 3) array."""
+    run_logged("postProcess -func writeCellCentres -time 0", case, "log.writeCellCentres")
+    return read_internal_field(os.path.join(case, "0", "C"))
+
+
 def foam_header(cls, obj, loc="system"):
     return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
             f"    class {cls};\n    location \"{loc}\";\n    object {obj};\n}}\n\n")
